@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(carrot_benchmarks carrot_benchmarks.cc)
+target_link_libraries(carrot_benchmarks PRIVATE carrot_bench_lib benchmark::benchmark)

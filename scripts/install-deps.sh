@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian package carrot needs to build, test and plot. Safe to re-run:
+# only missing packages are fetched. Needs root (or sudo) on Debian 12.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config
+  libeigen3-dev            # linear algebra
+  libalglib-dev            # QP solver (minqp) for the linear MPC
+  coinor-libipopt-dev      # NLP solver: reference QP timing, nonlinear MPC
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libyaml-cpp-dev          # scenario and parameter files
+  libcli11-dev             # command line
+  libspdlog-dev libfmt-dev # logging
+  nlohmann-json3-dev       # JSON output
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libopenblas0-pthread     # fast BLAS for Eigen users and LibTorch
+)
+
+missing=()
+for package in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
+    || missing+=("$package")
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "carrot: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+echo "carrot: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,62 @@
+# One static library per module keeps heavy dependencies behind their module.
+configure_file(carrot/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/core/version.h)
+
+add_library(carrot_core STATIC
+  carrot/core/status.cc
+  carrot/core/angles.cc
+  carrot/core/atomic_file.cc)
+target_include_directories(carrot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(carrot_core PUBLIC Eigen3::Eigen)
+
+add_library(carrot_world STATIC
+  carrot/world/geometry.cc
+  carrot/world/scenario.cc
+  carrot/world/scenario_io.cc
+  carrot/world/generator.cc)
+target_link_libraries(carrot_world PUBLIC carrot_core PRIVATE yaml-cpp)
+
+add_library(carrot_perception STATIC
+  carrot/perception/occupancy_grid.cc)
+target_link_libraries(carrot_perception PUBLIC carrot_world)
+
+add_library(carrot_lip STATIC
+  carrot/lip/lip_model.cc)
+target_link_libraries(carrot_lip PUBLIC carrot_core)
+
+add_library(carrot_mpc STATIC
+  carrot/mpc/lmpc.cc
+  carrot/mpc/qp_problem.cc
+  carrot/mpc/alglib_qp.cc
+  carrot/mpc/ipopt_qp.cc)
+target_include_directories(carrot_mpc PRIVATE ${ALGLIB_INCLUDE_DIRS})
+target_link_libraries(carrot_mpc PUBLIC carrot_lip carrot_world PRIVATE ${ALGLIB_LIB} PkgConfig::IPOPT)
+
+add_library(carrot_rl_reward STATIC
+  carrot/rl/reward.cc)
+target_link_libraries(carrot_rl_reward PUBLIC carrot_world)
+
+add_library(carrot_sim STATIC
+  carrot/sim/lip_walker.cc
+  carrot/sim/episode.cc
+  carrot/sim/trajectory_io.cc)
+target_link_libraries(carrot_sim PUBLIC carrot_mpc carrot_perception carrot_rl_reward PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(carrot_planners STATIC
+  carrot/planners/subgoal_planner.cc
+  carrot/planners/goal_direct.cc
+  carrot/planners/registry.cc)
+target_link_libraries(carrot_planners PUBLIC carrot_sim)
+
+add_library(carrot_eval STATIC
+  carrot/eval/metrics.cc
+  carrot/eval/runner.cc)
+target_link_libraries(carrot_eval PUBLIC carrot_planners PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(carrot_bench_lib STATIC
+  carrot/eval/benchmarks.cc)
+target_link_libraries(carrot_bench_lib PUBLIC carrot_eval PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(carrot
+  carrot/cli/main.cc
+  carrot/cli/commands.cc)
+target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -1,0 +1,218 @@
+#include "carrot/cli/commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "carrot/core/atomic_file.h"
+#include "carrot/eval/benchmarks.h"
+#include "carrot/eval/metrics.h"
+#include "carrot/eval/runner.h"
+#include "carrot/sim/trajectory_io.h"
+#include "carrot/world/generator.h"
+#include "carrot/world/scenario_io.h"
+
+namespace carrot::cli {
+namespace {
+
+// Subcommands end by throwing this so main's CLI11 handler sets the exit code.
+[[noreturn]] void Exit(int code) { throw CLI::RuntimeError(code); }
+
+[[noreturn]] void Fail(const std::string& message) {
+  std::fprintf(stderr, "carrot: error: %s\n", message.c_str());
+  Exit(1);
+}
+
+std::string Percent(const MeanStd& rate) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.1f +- %.1f", 100.0 * rate.mean, 100.0 * rate.std);
+  return text;
+}
+
+std::string SummaryTable(const Summary& s) {
+  char text[1024];
+  std::snprintf(text, sizeof(text),
+                "| planner | suite | trials | success %% | reward | collisions | falls | time-outs | mean steps | "
+                "mean time to goal s | MPC solve us |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|\n"
+                "| %s | %s | %d | %s | %.2f +- %.2f | %d | %d | %d | %.1f | %.1f | %.1f |\n",
+                s.planner.c_str(), s.suite.c_str(), s.trials, Percent(s.success_rate).c_str(),
+                s.accumulated_reward.mean, s.accumulated_reward.std, s.collisions, s.falls, s.timeouts, s.mean_steps,
+                s.mean_success_time_s, s.solve_us.mean);
+  return text;
+}
+
+nlohmann::json SummaryJson(const Summary& s, const std::vector<EpisodeResult>& episodes) {
+  nlohmann::json json;
+  json["planner"] = s.planner;
+  json["suite"] = s.suite;
+  json["trials"] = s.trials;
+  json["success_rate"] = s.success_rate.mean;
+  json["success_rate_std"] = s.success_rate.std;
+  json["accumulated_reward"] = s.accumulated_reward.mean;
+  json["accumulated_reward_std"] = s.accumulated_reward.std;
+  json["accumulated_reward_episode_std"] = s.reward_episode_std;
+  json["successes"] = s.successes;
+  json["collisions"] = s.collisions;
+  json["falls"] = s.falls;
+  json["timeouts"] = s.timeouts;
+  json["mean_steps"] = s.mean_steps;
+  json["mean_time_s"] = s.mean_time_s;
+  json["mean_success_time_s"] = s.mean_success_time_s;
+  json["mpc_solve_us_mean"] = s.solve_us.mean;
+  json["mpc_solves"] = s.solves;
+  json["mpc_solves_relaxed"] = s.solves_relaxed;
+  json["mpc_solves_infeasible"] = s.solves_infeasible;
+  json["episodes"] = nlohmann::json::array();
+  for (const auto& e : episodes) {
+    json["episodes"].push_back({{"scenario", e.scenario},
+                                {"trial", e.trial},
+                                {"seed", e.seed},
+                                {"outcome", OutcomeName(e.outcome)},
+                                {"steps", e.steps},
+                                {"time_s", e.time_s},
+                                {"reward", e.reward},
+                                {"min_clearance_m", e.min_clearance},
+                                {"mpc_solves", e.solves},
+                                {"mpc_relaxed", e.solves_relaxed},
+                                {"mpc_infeasible", e.solves_infeasible},
+                                {"mpc_solve_us_mean", e.solve_us_mean},
+                                {"mpc_solve_us_max", e.solve_us_max}});
+  }
+  return json;
+}
+
+}  // namespace
+
+void AddScenariosCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("scenarios", "Write an embedded suite as YAML files (identical on every machine)");
+  auto suite = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto seed = std::make_shared<uint64_t>(0);
+  command->add_option("--suite", *suite, "train (50 scenarios) or unseen (25)")->required()->check(CLI::IsMember({"train", "unseen"}));
+  command->add_option("--seed", *seed, "generator seed (default: the suite's fixed seed)");
+  command->add_option("--out", *out, "output folder")->required();
+  command->callback([=]() {
+    const SuiteKind kind = *suite == "train" ? SuiteKind::kTrain : SuiteKind::kUnseen;
+    const uint64_t used_seed = *seed ? *seed : (kind == SuiteKind::kTrain ? kTrainSeed : kUnseenSeed);
+    const auto scenarios = GenerateSuite(kind, used_seed);
+    const Status written = WriteSuite(scenarios, *out);
+    if (!written.ok()) Fail(written.message());
+    std::fprintf(stderr, "carrot: wrote %zu scenarios of suite '%s' (seed %llu) to %s\n", scenarios.size(),
+                 suite->c_str(), static_cast<unsigned long long>(used_seed), out->c_str());
+  });
+}
+
+void AddRunCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("run", "Walk a planner over a suite and report outcomes, steps, time and reward");
+  struct Options {
+    std::string planner = "lmpc";
+    std::string policy;
+    std::string suite;
+    std::string scenario;
+    std::string suite_dir;
+    std::string walker = "lip";
+    std::string out;
+    int trials = 1;
+    uint64_t seed = 1;
+    int threads = 0;
+    int max_steps = 150;
+    double mpc_rate = 20.0;
+    double velocity_noise = 0.0;
+    double push_probability = 0.0;
+    double push_magnitude = 0.0;
+    bool json = false;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  command->add_option("--planner", o->planner, "high-level planner: lmpc (goal-direct LMPC baseline)");
+  command->add_option("--policy", o->policy, "policy file for --planner policy");
+  auto* suite = command->add_option("--suite", o->suite, "train, unseen, or a scenario file / folder");
+  auto* scenario = command->add_option("--scenario", o->scenario, "one scenario file");
+  auto* suite_dir = command->add_option("--suite-dir", o->suite_dir, "folder of scenario files");
+  suite->excludes(scenario)->excludes(suite_dir);
+  scenario->excludes(suite_dir);
+  command->add_option("--walker", o->walker, "walker: lip (embedded LIP simulator)");
+  command->add_option("--trials", o->trials, "full passes over the suite, each with its own seed")->check(CLI::Range(1, 1000));
+  command->add_option("--seed", o->seed, "base seed");
+  command->add_option("--threads", o->threads, "worker threads (default: all cores)");
+  command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150 = 60 s)")->check(CLI::Range(1, 100000));
+  command->add_option("--mpc-rate", o->mpc_rate, "MPC re-solve rate within a step, Hz")->check(CLI::Range(2.5, 1000.0));
+  command->add_option("--velocity-noise", o->velocity_noise, "std of velocity noise at touchdown, m/s (default 0)");
+  command->add_option("--push-probability", o->push_probability, "chance of a push per step (default 0)");
+  command->add_option("--push-magnitude", o->push_magnitude, "velocity impulse of a push, m/s");
+  command->add_option("--out", o->out, "folder for per-episode trajectories and summary.json");
+  command->add_flag("--json", o->json, "print one JSON object on stdout");
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  command->callback([o]() {
+    std::string source = !o->suite.empty() ? o->suite : !o->scenario.empty() ? o->scenario : o->suite_dir;
+    if (source.empty()) Fail("run: give --suite, --scenario or --suite-dir");
+    auto scenarios = LoadSuite(source);
+    if (!scenarios.ok()) Fail(scenarios.status().message());
+
+    RunRequest request;
+    request.planner = o->planner;
+    request.walker = o->walker;
+    request.trials = o->trials;
+    request.seed = o->seed;
+    request.threads = o->threads;
+    request.stack.policy_path = o->policy;
+    request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
+    request.episode.max_steps = o->max_steps;
+    request.episode.mpc_rate_hz = o->mpc_rate;
+    request.episode.record_trace = !o->out.empty();
+
+    const bool progress = !o->quiet;
+    auto results = RunSuite(scenarios.value(), request, [&](const EpisodeResult& e, int done, int total) {
+      if (!progress) return;
+      std::fprintf(stderr, "[%3d/%3d] %-12s trial %d: %-9s steps %3d  time %5.1f s  reward %7.2f\n", done, total,
+                   e.scenario.c_str(), e.trial, OutcomeName(e.outcome), e.steps, e.time_s, e.reward);
+    });
+    if (!results.ok()) Fail(results.status().message());
+
+    const Summary summary = Summarise(results.value(), o->planner, source);
+    nlohmann::json json = SummaryJson(summary, results.value());
+    if (!o->out.empty()) {
+      std::map<std::string, const Scenario*> by_name;
+      for (const auto& s : scenarios.value()) by_name[s.name] = &s;
+      for (const auto& e : results.value()) {
+        const Status written = WriteEpisodeTrace(e, *by_name[e.scenario], o->out);
+        if (!written.ok()) Fail(written.message());
+      }
+      const Status written = WriteFileAtomically(std::filesystem::path(o->out) / "summary.json", json.dump(2));
+      if (!written.ok()) Fail(written.message());
+      if (progress) std::fprintf(stderr, "carrot: wrote %zu trajectories and summary.json to %s\n", results->size(), o->out.c_str());
+    }
+    if (o->json) {
+      std::cout << json.dump(2) << std::endl;
+    } else {
+      std::cout << SummaryTable(summary);
+    }
+  });
+}
+
+void AddBenchCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("bench", "Time the LMPC (and IPOPT on the same QPs), perception and walking steps");
+  auto json = std::make_shared<bool>(false);
+  auto quick = std::make_shared<bool>(false);
+  command->add_flag("--json", *json, "print one JSON object on stdout");
+  command->add_flag("--quick", *quick, "fewer scenarios and samples (for smoke tests)");
+  command->callback([=]() {
+    BenchOptions options;
+    if (*quick) {
+      options.scenarios = 3;
+      options.ipopt_samples = 100;
+      options.repeats = 1;
+    }
+    const BenchReport report = RunBenchmarks(options);
+    if (*json) {
+      std::cout << BenchReportJson(report) << std::endl;
+    } else {
+      std::cout << BenchReportText(report);
+    }
+  });
+}
+
+}  // namespace carrot::cli

@@ -1,0 +1,11 @@
+#pragma once
+// The CLI's subcommands (SPEC 12). Each returns the process exit code.
+#include <CLI/CLI.hpp>
+
+namespace carrot::cli {
+
+void AddScenariosCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
+
+}  // namespace carrot::cli

@@ -1,0 +1,229 @@
+#include "carrot/eval/benchmarks.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "carrot/eval/metrics.h"
+#include "carrot/mpc/lmpc.h"
+#include "carrot/planners/goal_direct.h"
+#include "carrot/sim/episode.h"
+#include "carrot/sim/lip_walker.h"
+#include "carrot/world/generator.h"
+
+namespace carrot {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Wraps the LMPC and keeps a copy of every input it is asked to solve.
+class RecordingController final : public FootstepController {
+ public:
+  explicit RecordingController(std::vector<FootstepInput>* inputs) : inputs_(inputs) {}
+  std::string name() const override { return "lmpc"; }
+  void Reset() override { lmpc_.Reset(); }
+  int horizon() const override { return lmpc_.horizon(); }
+  const FootstepPlan& Solve(const FootstepInput& input) override {
+    inputs_->push_back(input);
+    return lmpc_.Solve(input);
+  }
+
+ private:
+  Lmpc lmpc_;
+  std::vector<FootstepInput>* inputs_;
+};
+
+std::string MachineDescription() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2) + ", " + std::to_string(std::thread::hardware_concurrency()) + " threads";
+    }
+  }
+  return "unknown CPU";
+}
+
+nlohmann::json StatsJson(const TimingStats& s) {
+  return {{"samples", s.samples}, {"mean", s.mean}, {"std", s.std}, {"median", s.median},
+          {"p99", s.p99},         {"min", s.min},   {"max", s.max}};
+}
+
+int ObstaclesInRange(const FootstepInput& input, double range) {
+  int count = 0;
+  for (const auto& obstacle : *input.obstacles)
+    if (obstacle.HullQuery(input.com.position).signed_distance <= range) ++count;
+  return count;
+}
+
+}  // namespace
+
+TimingStats ComputeTimingStats(std::vector<double> values) {
+  TimingStats stats;
+  stats.samples = static_cast<int>(values.size());
+  if (values.empty()) return stats;
+  const MeanStd ms = ComputeMeanStd(values);
+  stats.mean = ms.mean;
+  stats.std = ms.std;
+  std::sort(values.begin(), values.end());
+  auto quantile = [&](double q) {
+    const double position = q * (values.size() - 1);
+    const size_t low = static_cast<size_t>(std::floor(position));
+    const size_t high = std::min(values.size() - 1, low + 1);
+    return values[low] + (position - low) * (values[high] - values[low]);
+  };
+  stats.median = quantile(0.5);
+  stats.p99 = quantile(0.99);
+  stats.min = values.front();
+  stats.max = values.back();
+  return stats;
+}
+
+std::vector<FootstepInput> RecordLmpcInputs(const std::vector<Scenario>& scenarios) {
+  std::vector<FootstepInput> inputs;
+  RecordingController controller(&inputs);
+  GoalDirectPlanner planner;
+  LipWalker walker;
+  EpisodeRunner runner;
+  for (size_t i = 0; i < scenarios.size(); ++i) runner.Run(scenarios[i], planner, controller, walker, MixSeed(7, i));
+  return inputs;
+}
+
+BenchReport RunBenchmarks(const BenchOptions& options) {
+  BenchReport report;
+  report.machine = MachineDescription();
+  std::vector<Scenario> scenarios = *EmbeddedSuite("unseen");
+  if (options.scenarios < static_cast<int>(scenarios.size())) scenarios.resize(options.scenarios);
+  const std::vector<FootstepInput> inputs = RecordLmpcInputs(scenarios);
+  const LmpcParams params;
+
+  // LMPC: replay the recorded sequence (warm starts as in the loop), time every solve.
+  std::vector<double> all_ms, full_ms;
+  std::vector<int> in_range(inputs.size());
+  for (size_t i = 0; i < inputs.size(); ++i) in_range[i] = ObstaclesInRange(inputs[i], params.obstacle_range);
+  for (int repeat = 0; repeat < options.repeats; ++repeat) {
+    Lmpc lmpc(params);
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      const double us = lmpc.Solve(inputs[i]).solve_time_us;
+      all_ms.push_back(us / 1000.0);
+      if (in_range[i] >= options.required_obstacles) full_ms.push_back(us / 1000.0);
+    }
+  }
+  report.lmpc_ms = ComputeTimingStats(full_ms);
+  report.lmpc_all_ms = ComputeTimingStats(all_ms);
+
+  // IPOPT on the same QPs (build included on both sides, each solver warm-started from its own
+  // previous answer along the sequence).
+  {
+    Lmpc builder(params);
+    auto ipopt = MakeIpoptQpSolver();
+    auto alglib = MakeAlglibQpSolver(params.solver);
+    QpProblem problem;
+    FootstepPlan plan;
+    Eigen::VectorXd ipopt_z, alglib_z;
+    std::vector<double> ipopt_ms, alglib_ms;
+    bool have_ipopt = false, have_alglib = false;
+    for (size_t i = 0; i < inputs.size() && static_cast<int>(ipopt_ms.size()) < options.ipopt_samples; ++i) {
+      if (in_range[i] < options.required_obstacles) continue;
+      auto t0 = Clock::now();
+      builder.BuildProblem(inputs[i], &problem, &plan);
+      const QpResult a = alglib->Solve(problem, have_alglib, &alglib_z);
+      auto t1 = Clock::now();
+      builder.BuildProblem(inputs[i], &problem, &plan);
+      const QpResult b = ipopt->Solve(problem, have_ipopt, &ipopt_z);
+      auto t2 = Clock::now();
+      have_alglib = a.status == QpStatus::kSolved;
+      have_ipopt = b.status == QpStatus::kSolved;
+      alglib_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      ipopt_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+      if (have_alglib && have_ipopt) {
+        const double fa = problem.Objective(alglib_z), fb = problem.Objective(ipopt_z);
+        report.max_objective_gap = std::max(report.max_objective_gap, std::abs(fa - fb) / std::max(1.0, std::abs(fb)));
+      }
+    }
+    report.ipopt_ms = ComputeTimingStats(ipopt_ms);
+    report.ipopt_lmpc_ms = ComputeTimingStats(alglib_ms);
+    if (report.ipopt_lmpc_ms.median > 0) report.ipopt_ratio_median = report.ipopt_ms.median / report.ipopt_lmpc_ms.median;
+    if (report.ipopt_lmpc_ms.mean > 0) report.ipopt_ratio_mean = report.ipopt_ms.mean / report.ipopt_lmpc_ms.mean;
+  }
+
+  // Perception at every recorded solve state with 8 obstacles in the scene.
+  {
+    std::vector<double> us;
+    LocalMap map;
+    const OccupancyGridParams grid;
+    for (int repeat = 0; repeat < options.repeats; ++repeat) {
+      for (const auto& input : inputs) {
+        const auto t0 = Clock::now();
+        ComputeLocalMap(*input.obstacles, input.com.position, input.heading, grid, &map);
+        us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+      }
+    }
+    report.perception_us = ComputeTimingStats(us);
+  }
+
+  // Whole walking steps on one thread: perception + 8 solves + reward + simulation.
+  {
+    GoalDirectPlanner planner;
+    Lmpc lmpc(params);
+    LipWalker walker;
+    EpisodeRunner runner;
+    int steps = 0;
+    const auto t0 = Clock::now();
+    for (size_t i = 0; i < scenarios.size(); ++i) steps += runner.Run(scenarios[i], planner, lmpc, walker, MixSeed(7, i)).steps;
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    report.throughput_steps = steps;
+    report.steps_per_second = seconds > 0 ? steps / seconds : 0.0;
+  }
+  return report;
+}
+
+std::string BenchReportJson(const BenchReport& report) {
+  nlohmann::json json;
+  json["machine"] = report.machine;
+  json["lmpc_ms"] = StatsJson(report.lmpc_ms);
+  json["lmpc_ms"]["obstacles_in_range"] = 8;
+  json["lmpc_all_ms"] = StatsJson(report.lmpc_all_ms);
+  json["ipopt_qp_ms"] = StatsJson(report.ipopt_ms);
+  json["alglib_on_ipopt_subset_ms"] = StatsJson(report.ipopt_lmpc_ms);
+  json["ipopt_over_lmpc_median"] = report.ipopt_ratio_median;
+  json["ipopt_over_lmpc_mean"] = report.ipopt_ratio_mean;
+  json["max_relative_objective_gap"] = report.max_objective_gap;
+  json["perception_us"] = StatsJson(report.perception_us);
+  json["walking_steps_per_second"] = report.steps_per_second;
+  json["walking_steps_timed"] = report.throughput_steps;
+  json["nmpc_ms"] = nullptr;   // the nonlinear MPC is not built yet
+  json["policy_ms"] = nullptr; // no trained policy yet
+  return json.dump(2);
+}
+
+std::string BenchReportText(const BenchReport& report) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(4);
+  auto row = [&](const std::string& name, const TimingStats& s, const std::string& unit) {
+    out << "  " << name << " [" << unit << "]: mean " << s.mean << "  std " << s.std << "  median " << s.median
+        << "  p99 " << s.p99 << "  (n=" << s.samples << ")\n";
+  };
+  out << "carrot bench on " << report.machine << "\n";
+  row("LMPC solve, 8 obstacles in range", report.lmpc_ms, "ms");
+  row("LMPC solve, all recorded", report.lmpc_all_ms, "ms");
+  row("IPOPT, same QPs", report.ipopt_ms, "ms");
+  row("ALGLIB, same QPs", report.ipopt_lmpc_ms, "ms");
+  out.precision(1);
+  out << "  IPOPT / ALGLIB: median " << report.ipopt_ratio_median << "x, mean " << report.ipopt_ratio_mean << "x\n";
+  out.precision(4);
+  out << "  max relative objective gap ALGLIB vs IPOPT: " << report.max_objective_gap << "\n";
+  row("occupancy grid + d_o", report.perception_us, "us");
+  out.precision(0);
+  out << "  whole walking steps: " << report.steps_per_second << " steps/s on one thread (" << report.throughput_steps
+      << " steps)\n";
+  return out.str();
+}
+
+}  // namespace carrot

@@ -1,0 +1,46 @@
+#pragma once
+// `carrot bench`: timing of the LMPC solve (and the same QPs in IPOPT), perception and whole
+// walking steps, on inputs recorded from real LMPC episodes over the unseen suite.
+#include <string>
+#include <vector>
+
+#include "carrot/mpc/footstep_controller.h"
+#include "carrot/world/scenario.h"
+
+namespace carrot {
+
+struct TimingStats {
+  int samples = 0;
+  double mean = 0.0, std = 0.0, median = 0.0, p99 = 0.0, min = 0.0, max = 0.0;  // in the unit of the field name
+};
+TimingStats ComputeTimingStats(std::vector<double> values);
+
+struct BenchOptions {
+  int scenarios = 25;               // unseen scenarios to record from
+  int ipopt_samples = 2000;         // QPs re-solved by IPOPT (it is slow)
+  int repeats = 3;                  // replays of the recorded LMPC sequence
+  int required_obstacles = 8;       // the headline figure uses solves with this many obstacles in range
+};
+
+struct BenchReport {
+  TimingStats lmpc_ms;              // solves with `required_obstacles` in range
+  TimingStats lmpc_all_ms;          // every recorded solve
+  TimingStats ipopt_ms;             // the same QPs in IPOPT
+  TimingStats ipopt_lmpc_ms;        // ALGLIB on exactly the IPOPT subset
+  double ipopt_ratio_median = 0.0;  // IPOPT median / ALGLIB median on the same QPs
+  double ipopt_ratio_mean = 0.0;
+  double max_objective_gap = 0.0;   // relative objective difference ALGLIB vs IPOPT
+  TimingStats perception_us;        // occupancy grid + d_o, step starts with 8 obstacles in the scene
+  double steps_per_second = 0.0;    // whole walking steps, one thread
+  int throughput_steps = 0;
+  std::string machine;
+};
+
+// Records LMPC inputs from goal-direct episodes (one per scenario).
+std::vector<FootstepInput> RecordLmpcInputs(const std::vector<Scenario>& scenarios);
+
+BenchReport RunBenchmarks(const BenchOptions& options);
+std::string BenchReportJson(const BenchReport& report);
+std::string BenchReportText(const BenchReport& report);
+
+}  // namespace carrot

@@ -1,0 +1,88 @@
+#include "carrot/eval/metrics.h"
+
+#include <cmath>
+#include <numeric>
+
+namespace carrot {
+
+MeanStd ComputeMeanStd(const std::vector<double>& values) {
+  MeanStd result;
+  if (values.empty()) return result;
+  result.mean = std::accumulate(values.begin(), values.end(), 0.0) / values.size();
+  double squares = 0.0;
+  for (double v : values) squares += (v - result.mean) * (v - result.mean);
+  result.std = std::sqrt(squares / values.size());
+  return result;
+}
+
+Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string& planner, const std::string& suite) {
+  Summary summary;
+  summary.planner = planner;
+  summary.suite = suite;
+  summary.episodes = static_cast<int>(episodes.size());
+  std::map<int, std::vector<const EpisodeResult*>> by_trial;
+  std::vector<double> rewards;
+  double steps = 0.0, time = 0.0, success_time = 0.0, solve_sum = 0.0, solve_sq = 0.0;
+  for (const auto& e : episodes) {
+    by_trial[e.trial].push_back(&e);
+    rewards.push_back(e.reward);
+    steps += e.steps;
+    time += e.time_s;
+    switch (e.outcome) {
+      case Outcome::kSuccess: ++summary.successes; success_time += e.time_s; break;
+      case Outcome::kCollision: ++summary.collisions; break;
+      case Outcome::kFall: ++summary.falls; break;
+      case Outcome::kTimeout: ++summary.timeouts; break;
+      case Outcome::kRunning: break;
+    }
+    summary.solves += e.solves;
+    summary.solves_relaxed += e.solves_relaxed;
+    summary.solves_infeasible += e.solves_infeasible;
+    solve_sum += e.solve_us_mean * e.solves;
+    solve_sq += e.solve_us_mean * e.solve_us_mean * e.solves;
+  }
+  summary.trials = static_cast<int>(by_trial.size());
+  std::vector<double> trial_success, trial_reward;
+  for (const auto& [trial, list] : by_trial) {
+    double successes = 0.0, reward = 0.0;
+    for (const auto* e : list) {
+      successes += e->outcome == Outcome::kSuccess ? 1.0 : 0.0;
+      reward += e->reward;
+    }
+    trial_success.push_back(successes / list.size());
+    trial_reward.push_back(reward / list.size());
+  }
+  summary.success_rate = ComputeMeanStd(trial_success);
+  summary.accumulated_reward.mean = ComputeMeanStd(rewards).mean;
+  summary.accumulated_reward.std = ComputeMeanStd(trial_reward).std;
+  summary.reward_episode_std = ComputeMeanStd(rewards).std;
+  if (!episodes.empty()) {
+    summary.mean_steps = steps / episodes.size();
+    summary.mean_time_s = time / episodes.size();
+  }
+  if (summary.successes) summary.mean_success_time_s = success_time / summary.successes;
+  if (summary.solves) {
+    summary.solve_us.mean = solve_sum / summary.solves;
+    // Between-episode spread of the per-episode means (the per-solve spread is in `carrot bench`).
+    summary.solve_us.std = std::sqrt(std::max(0.0, solve_sq / summary.solves - summary.solve_us.mean * summary.solve_us.mean));
+  }
+  return summary;
+}
+
+double TimeRatio(const std::vector<EpisodeResult>& method, const std::vector<EpisodeResult>& reference) {
+  std::map<std::pair<std::string, int>, double> reference_time;
+  for (const auto& e : reference)
+    if (e.outcome == Outcome::kSuccess) reference_time[{e.scenario, e.trial}] = e.time_s;
+  double sum = 0.0;
+  int count = 0;
+  for (const auto& e : method) {
+    if (e.outcome != Outcome::kSuccess) continue;
+    const auto it = reference_time.find({e.scenario, e.trial});
+    if (it == reference_time.end() || it->second <= 0.0) continue;
+    sum += e.time_s / it->second;
+    ++count;
+  }
+  return count ? sum / count : -1.0;
+}
+
+}  // namespace carrot

@@ -1,0 +1,59 @@
+#include "carrot/eval/runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "carrot/world/generator.h"
+
+namespace carrot {
+
+StatusOr<std::vector<EpisodeResult>> RunSuite(const std::vector<Scenario>& scenarios, const RunRequest& request,
+                                              const ProgressCallback& progress) {
+  // Build once up front so a bad name fails before any thread starts.
+  {
+    auto planner = MakePlanner(request.planner, request.stack);
+    if (!planner.ok()) return planner.status();
+    auto walker = MakeWalker(request.walker, request.stack);
+    if (!walker.ok()) return walker.status();
+  }
+  const int total = static_cast<int>(scenarios.size()) * request.trials;
+  std::vector<EpisodeResult> results(total);
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::clamp(request.threads > 0 ? request.threads : hardware, 1, std::max(1, total));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  std::string error;
+
+  auto worker = [&]() {
+    auto planner = MakePlanner(request.planner, request.stack);
+    auto controller = MakeController(request.planner, request.stack);
+    auto walker = MakeWalker(request.walker, request.stack);
+    if (!planner.ok() || !controller.ok() || !walker.ok()) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      error = "cannot build the walking stack";
+      return;
+    }
+    EpisodeRunner runner(request.episode, request.reward);
+    for (int job = next++; job < total; job = next++) {
+      const int trial = job / static_cast<int>(scenarios.size());
+      const int index = job % static_cast<int>(scenarios.size());
+      const uint64_t seed = MixSeed(request.seed, static_cast<uint64_t>(trial) * 100000 + index);
+      results[job] = runner.Run(scenarios[index], *planner.value(), *controller.value(), *walker.value(), seed, trial);
+      const int finished = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(results[job], finished, total);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (auto& thread : pool) thread.join();
+  if (!error.empty()) return Status::Error(error);
+  return results;
+}
+
+}  // namespace carrot

@@ -1,0 +1,63 @@
+#pragma once
+// The low level (SPEC 5/6): from the instantaneous walking state and a target, choose the next
+// footsteps. LMPC is the first implementation; the nonlinear MPC comes later.
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "carrot/lip/lip_model.h"
+#include "carrot/world/geometry.h"
+
+namespace carrot {
+
+inline constexpr int kMaxHorizon = 6;
+
+// What the controller sees at a re-solve instant.
+struct FootstepInput {
+  ComState com;                                  // instantaneous CoM state, world frame
+  double heading = 0.0;                          // instantaneous heading, rad
+  double current_turn_rate = 0.0;                // omega of the step in progress, rad/s
+  Stance stance = Stance::kLeft;                 // stance foot of the step in progress
+  Eigen::Vector2d stance_foot = Eigen::Vector2d::Zero();
+  double time_in_step = 0.0;                     // s since the step began
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();  // subgoal c (or the goal), world frame
+  std::array<double, kMaxHorizon> turn_rates{};  // omega_k for the next N steps, rad/s
+  const std::vector<Obstacle>* obstacles = nullptr;
+};
+
+enum class FootstepStatus {
+  kOptimal,          // every constraint holds
+  kObstacleRelaxed,  // kinematics hold; an obstacle constraint needed its slack (exact penalty)
+  kInfeasible,       // no footstep satisfies the kinematic constraints
+  kSolverFailure,    // the solver stopped without an answer (iteration budget, numerical trouble)
+};
+const char* FootstepStatusName(FootstepStatus status);
+inline bool IsUsable(FootstepStatus status) {
+  return status == FootstepStatus::kOptimal || status == FootstepStatus::kObstacleRelaxed;
+}
+
+struct FootstepPlan {
+  FootstepStatus status = FootstepStatus::kSolverFailure;
+  int horizon = 0;
+  std::array<Eigen::Vector2d, kMaxHorizon> footsteps;       // f_0 .. f_{N-1}; f_0 is executed next
+  std::array<double, kMaxHorizon> turn_rates{};             // omega_0 .. omega_{N-1}
+  std::array<ComState, kMaxHorizon + 1> predicted;          // CoM at step boundaries x_0 .. x_N
+  std::array<double, kMaxHorizon + 1> predicted_heading{};  // theta_0 .. theta_N
+  double slack = 0.0;             // largest obstacle-constraint relaxation, m
+  double max_violation = 0.0;     // of the hard constraints, checked after the solve
+  int obstacle_constraints = 0;   // obstacles within range this solve
+  int iterations = 0;
+  double solve_time_us = 0.0;     // wall time of build + solve
+};
+
+class FootstepController {
+ public:
+  virtual ~FootstepController() = default;
+  virtual std::string name() const = 0;
+  virtual void Reset() = 0;
+  virtual int horizon() const = 0;
+  virtual const FootstepPlan& Solve(const FootstepInput& input) = 0;
+};
+
+}  // namespace carrot

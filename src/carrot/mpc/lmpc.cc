@@ -1,0 +1,239 @@
+#include "carrot/mpc/lmpc.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "carrot/core/angles.h"
+
+namespace carrot {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Row over the footstep variables: coefficient gains[j] * direction[axis] on z[2j + axis].
+void AddGainRow(const std::array<double, kMaxHorizon>& gains, int steps, const Eigen::Vector2d& direction,
+                double scale, Eigen::Ref<Eigen::RowVectorXd> row) {
+  for (int j = 0; j < steps; ++j) {
+    row(2 * j) += scale * gains[j] * direction.x();
+    row(2 * j + 1) += scale * gains[j] * direction.y();
+  }
+}
+
+}  // namespace
+
+const char* FootstepStatusName(FootstepStatus status) {
+  switch (status) {
+    case FootstepStatus::kOptimal: return "optimal";
+    case FootstepStatus::kObstacleRelaxed: return "obstacle_relaxed";
+    case FootstepStatus::kInfeasible: return "infeasible";
+    case FootstepStatus::kSolverFailure: return "solver_failure";
+  }
+  return "unknown";
+}
+
+Lmpc::Lmpc(const LmpcParams& params, const LipParams& lip) : params_(params), lip_(lip) {
+  params_.horizon = std::clamp(params_.horizon, 1, kMaxHorizon);
+  const double c = lip_.cosh_step(), s = lip_.sinh_step(), b = lip_.beta();
+  Eigen::Matrix2d step;
+  step << c, s / b, b * s, c;
+  const Eigen::Vector2d input(1.0 - c, -b * s);
+  free_response_[0].setIdentity();
+  for (int k = 1; k <= params_.horizon; ++k) free_response_[k] = step * free_response_[k - 1];
+  for (int k = 1; k <= params_.horizon; ++k) {
+    for (int j = 0; j < k; ++j) {
+      const Eigen::Vector2d gain = free_response_[k - 1 - j] * input;  // effect of f_j on x_k
+      position_gain_[k][j] = gain.x();
+      velocity_gain_[k][j] = gain.y();
+    }
+  }
+  solver_ = MakeAlglibQpSolver(params_.solver);
+  problem_.Resize(variables(), 4 * params_.horizon + 16 * params_.horizon);
+  Reset();
+}
+
+Lmpc::~Lmpc() = default;
+
+void Lmpc::Reset() {
+  has_solution_ = false;
+  solution_.setZero(variables());
+  plan_ = FootstepPlan();
+}
+
+void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan) const {
+  const int steps = params_.horizon;
+  const int n = variables();
+  const int slack = 2 * steps;
+  const double remaining = std::max(0.0, lip_.step_duration() - input.time_in_step);
+
+  // x_0: predicted state at the end of the step in progress (SPEC 5).
+  const ComState x0 = lip_.Evolve(input.com, input.stance_foot, remaining);
+  const double heading0 = input.heading + remaining * input.current_turn_rate;
+
+  // Free responses (all footsteps zero) of position and velocity at each step boundary.
+  std::array<Eigen::Vector2d, kMaxHorizon + 1> free_position, free_velocity;
+  for (int k = 0; k <= steps; ++k) {
+    for (int axis = 0; axis < 2; ++axis) {
+      const Eigen::Vector2d state = free_response_[k] * Eigen::Vector2d(x0.position[axis], x0.velocity[axis]);
+      free_position[k][axis] = state.x();
+      free_velocity[k][axis] = state.y();
+    }
+  }
+  std::array<double, kMaxHorizon + 1> heading{};
+  heading[0] = heading0;
+  for (int k = 0; k < steps; ++k) heading[k + 1] = heading[k] + lip_.step_duration() * input.turn_rates[k];
+
+  // Count obstacles in range to size the problem.
+  int in_range = 0;
+  if (input.obstacles) {
+    for (const auto& obstacle : *input.obstacles) {
+      if ((obstacle.bounding_center() - input.com.position).norm() - obstacle.bounding_radius() > params_.obstacle_range)
+        continue;
+      if (obstacle.HullQuery(input.com.position).signed_distance <= params_.obstacle_range) ++in_range;
+    }
+  }
+  const int rows = 4 * steps + in_range * steps;
+  problem->Resize(n, std::max<int>(rows, static_cast<int>(problem->constraints.rows())));
+  problem->rows = rows;
+  problem->constraints.topRows(rows).setZero();
+
+  // Cost: sum_k |p_k - c|^2 (SPEC 5) plus the exact penalty on the slack.
+  problem->hessian.setZero();
+  problem->gradient.setZero();
+  for (int k = 1; k <= steps; ++k) {
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < k; ++j) {
+        const double h = 2.0 * position_gain_[k][i] * position_gain_[k][j];
+        problem->hessian(2 * i, 2 * j) += h;
+        problem->hessian(2 * i + 1, 2 * j + 1) += h;
+      }
+      const Eigen::Vector2d error = free_position[k] - input.target;
+      problem->gradient(2 * i) += 2.0 * position_gain_[k][i] * error.x();
+      problem->gradient(2 * i + 1) += 2.0 * position_gain_[k][i] * error.y();
+    }
+  }
+  problem->hessian(slack, slack) = params_.slack_regularisation;
+  problem->gradient(slack) = params_.slack_penalty;
+  problem->variable_lower.setConstant(-kInf);
+  problem->variable_upper.setConstant(kInf);
+  problem->variable_lower(slack) = 0.0;
+
+  int row = 0;
+  const std::array<double, kMaxHorizon> no_gain{};
+  double stance_sign = -StanceSign(input.stance);  // step 0 stands on the foot placed next
+  for (int k = 0; k < steps; ++k, stance_sign = -stance_sign) {
+    const double th = heading[k];
+    const Eigen::Vector2d forward(std::cos(th), std::sin(th));
+    const Eigen::Vector2d lateral(-std::sin(th), std::cos(th));
+    const double turn = std::abs(input.turn_rates[k]);
+
+    // Walking velocity and maneuverability on v_{k+1}, heading frame of step k.
+    AddGainRow(velocity_gain_[k + 1], steps, forward, 1.0, problem->constraints.row(row));
+    double offset = forward.dot(free_velocity[k + 1]);
+    const double forward_max =
+        std::min(params_.forward_velocity_max, params_.forward_velocity_max - params_.maneuver_alpha / kPi * turn);
+    problem->lower(row) = params_.forward_velocity_min - offset;
+    problem->upper(row) = forward_max - offset;
+    ++row;
+    AddGainRow(velocity_gain_[k + 1], steps, lateral, stance_sign, problem->constraints.row(row));
+    offset = stance_sign * lateral.dot(free_velocity[k + 1]);
+    problem->lower(row) = params_.lateral_velocity_min - offset;
+    problem->upper(row) = params_.lateral_velocity_max - offset;
+    ++row;
+
+    // Leg reachability: -l <= R(th_k)^T (f_k - p_k) <= l.
+    for (const Eigen::Vector2d& axis : {forward, lateral}) {
+      auto r = problem->constraints.row(row);
+      r(2 * k) += axis.x();
+      r(2 * k + 1) += axis.y();
+      AddGainRow(k > 0 ? position_gain_[k] : no_gain, k, axis, -1.0, r);
+      offset = -axis.dot(free_position[k]);
+      problem->lower(row) = -params_.reach - offset;
+      problem->upper(row) = params_.reach - offset;
+      ++row;
+    }
+  }
+
+  // Linear discrete CBF per obstacle in range: h(p_{k+1}) + (gamma - 1) h(p_k) + slack >= 0.
+  int obstacles_used = 0;
+  if (input.obstacles) {
+    const double clearance = params_.robot_radius + params_.cbf_margin;
+    for (const auto& obstacle : *input.obstacles) {
+      if ((obstacle.bounding_center() - input.com.position).norm() - obstacle.bounding_radius() > params_.obstacle_range)
+        continue;
+      const BoundaryPoint boundary = obstacle.HullQuery(input.com.position);
+      if (boundary.signed_distance > params_.obstacle_range) continue;
+      ++obstacles_used;
+      const Eigen::Vector2d& normal = boundary.normal;
+      auto h_free = [&](int k) { return normal.dot(free_position[k] - boundary.closest) - clearance; };
+      for (int k = 0; k < steps; ++k) {
+        auto r = problem->constraints.row(row);
+        AddGainRow(position_gain_[k + 1], k + 1, normal, 1.0, r);
+        if (k > 0) AddGainRow(position_gain_[k], k, normal, params_.cbf_gamma - 1.0, r);
+        r(slack) = 1.0;
+        problem->lower(row) = -(h_free(k + 1) + (params_.cbf_gamma - 1.0) * h_free(k));
+        problem->upper(row) = kInf;
+        ++row;
+      }
+    }
+  }
+
+  plan->horizon = steps;
+  plan->obstacle_constraints = obstacles_used;
+  plan->predicted[0] = x0;
+  for (int k = 0; k <= steps; ++k) plan->predicted_heading[k] = heading[k];
+  for (int k = 0; k < steps; ++k) plan->turn_rates[k] = input.turn_rates[k];
+}
+
+void Lmpc::Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, FootstepPlan* plan) const {
+  (void)input;
+  const int steps = params_.horizon;
+  ComState state = plan->predicted[0];
+  for (int k = 0; k < steps; ++k) {
+    plan->footsteps[k] = Eigen::Vector2d(z(2 * k), z(2 * k + 1));
+    state = lip_.Evolve(state, plan->footsteps[k], lip_.step_duration());
+    plan->predicted[k + 1] = state;
+  }
+  plan->slack = z(2 * steps);
+  // Hard (kinematic) rows are the first 4N rows of the problem.
+  double violation = 0.0;
+  for (int r = 0; r < 4 * steps; ++r) {
+    const double value = problem_.constraints.row(r).dot(z);
+    violation = std::max({violation, problem_.lower(r) - value, value - problem_.upper(r)});
+  }
+  plan->max_violation = violation;
+}
+
+const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
+  const auto begin = std::chrono::steady_clock::now();
+  FootstepPlan plan;
+  BuildProblem(input, &problem_, &plan);
+  if (has_solution_ && input.stance != last_stance_) {
+    // A new step began: the old f_1, f_2 become f_0, f_1 of the warm start.
+    const int steps = params_.horizon;
+    for (int k = 0; k + 1 < steps; ++k) solution_.segment<2>(2 * k) = solution_.segment<2>(2 * k + 2);
+    solution_(2 * steps) = 0.0;
+  }
+  last_stance_ = input.stance;
+  const QpResult result = solver_->Solve(problem_, has_solution_, &solution_);
+  Evaluate(input, solution_, &plan);
+  plan.iterations = result.iterations;
+  if (result.status == QpStatus::kInfeasible || plan.max_violation > params_.feasibility_tolerance * 100.0) {
+    plan.status = FootstepStatus::kInfeasible;
+  } else if (result.status != QpStatus::kSolved) {
+    plan.status = FootstepStatus::kSolverFailure;
+  } else if (plan.slack > params_.slack_tolerance) {
+    plan.status = FootstepStatus::kObstacleRelaxed;
+  } else {
+    plan.status = FootstepStatus::kOptimal;
+  }
+  has_solution_ = IsUsable(plan.status);
+  if (!has_solution_) solution_.setZero(variables());
+  plan.solve_time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count();
+  plan_ = plan;
+  return plan_;
+}
+
+}  // namespace carrot

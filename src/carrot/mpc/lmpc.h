@@ -1,0 +1,66 @@
+#pragma once
+// Linear LIP-MPC (SPEC 5): with the turning rates fixed beforehand, every constraint is linear in
+// the N future footsteps and the problem is a QP with 2N + 1 variables (footsteps and one slack).
+#include <memory>
+
+#include "carrot/mpc/footstep_controller.h"
+#include "carrot/mpc/qp_problem.h"
+#include "carrot/mpc/qp_solvers.h"
+
+namespace carrot {
+
+struct LmpcParams {
+  int horizon = 3;                     // N steps (SPEC 5)
+  double forward_velocity_min = -0.1;  // v_x,min at step ends, heading frame, m/s
+  double forward_velocity_max = 0.8;   // v_x,max, m/s
+  double lateral_velocity_min = 0.1;   // v_y,min of s_v * lateral velocity, m/s
+  double lateral_velocity_max = 0.4;   // v_y,max, m/s
+  double reach = 0.17320508075688773; // l_max = 0.1 sqrt(3), m, per heading-frame axis
+  double maneuver_alpha = 3.6;         // alpha: v_x <= v_x,max - (alpha / pi) |omega|
+  double cbf_gamma = 0.3;              // gamma of the linear discrete CBF
+  double robot_radius = 0.25;          // r_robot, m (ours)
+  double cbf_margin = 0.05;            // extra clearance for the CoM sway between step ends, m (ours)
+  double obstacle_range = 4.0;         // obstacles closer than this get a CBF, m
+  double slack_penalty = 1000.0;       // exact-penalty weight on the obstacle slack (per m)
+  double slack_regularisation = 1e-6;  // keeps the slack's Hessian entry positive
+  double feasibility_tolerance = 1e-6; // accepted violation of the hard constraints
+  double slack_tolerance = 1e-5;       // slack above this reports kObstacleRelaxed, m
+  AlglibQpSettings solver;             // ALGLIB BLEIC, warm-started
+};
+
+class Lmpc final : public FootstepController {
+ public:
+  explicit Lmpc(const LmpcParams& params = {}, const LipParams& lip = {});
+  ~Lmpc() override;
+
+  std::string name() const override { return "lmpc"; }
+  void Reset() override;
+  int horizon() const override { return params_.horizon; }
+  const FootstepPlan& Solve(const FootstepInput& input) override;
+
+  // Builds the QP for `input` without solving it (for tests and the IPOPT reference).
+  void BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan) const;
+  // Fills predicted states and checks the hard constraints for a candidate z.
+  void Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, FootstepPlan* plan) const;
+  const LmpcParams& params() const { return params_; }
+  const LipModel& lip() const { return lip_; }
+  int variables() const { return 2 * params_.horizon + 1; }
+
+ private:
+  LmpcParams params_;
+  LipModel lip_;
+  // Step-boundary position/velocity coefficient of footstep j in x_k (same on both axes).
+  std::array<std::array<double, kMaxHorizon>, kMaxHorizon + 1> position_gain_{};
+  std::array<std::array<double, kMaxHorizon>, kMaxHorizon + 1> velocity_gain_{};
+  // Free response of x_0 after k steps: p_k = pp p0 + pv v0 (+ pf f-terms), per axis.
+  std::array<Eigen::Matrix2d, kMaxHorizon + 1> free_response_;
+
+  std::unique_ptr<QpSolver> solver_;
+  QpProblem problem_;
+  Eigen::VectorXd solution_;
+  bool has_solution_ = false;
+  Stance last_stance_ = Stance::kLeft;
+  FootstepPlan plan_;
+};
+
+}  // namespace carrot

@@ -1,0 +1,39 @@
+#include "carrot/planners/registry.h"
+
+#include "carrot/planners/goal_direct.h"
+
+namespace carrot {
+namespace {
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> PlannerNames() { return {"lmpc"}; }
+std::vector<std::string> WalkerNames() { return {"lip"}; }
+
+StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options) {
+  if (name == "lmpc") {
+    GoalDirectParams params;
+    params.subgoal.horizon = options.lmpc.horizon;
+    params.subgoal.step_duration = options.lip.step_duration;
+    return std::unique_ptr<SubgoalPlanner>(std::make_unique<GoalDirectPlanner>(params));
+  }
+  return Status::Error("unknown planner '" + name + "' (available: " + JoinNames(PlannerNames()) + ")");
+}
+
+StatusOr<std::unique_ptr<FootstepController>> MakeController(const std::string& planner, const StackOptions& options) {
+  (void)planner;
+  return std::unique_ptr<FootstepController>(std::make_unique<Lmpc>(options.lmpc, options.lip));
+}
+
+StatusOr<std::unique_ptr<Walker>> MakeWalker(const std::string& name, const StackOptions& options) {
+  if (name == "lip") return std::unique_ptr<Walker>(std::make_unique<LipWalker>(options.lip, options.disturbances));
+  return Status::Error("unknown walker '" + name + "' (available: " + JoinNames(WalkerNames()) + ")");
+}
+
+}  // namespace carrot

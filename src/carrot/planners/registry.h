@@ -1,0 +1,29 @@
+#pragma once
+// The one place that maps CLI names to classes (STYLE 1).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "carrot/core/status.h"
+#include "carrot/mpc/lmpc.h"
+#include "carrot/planners/subgoal_planner.h"
+#include "carrot/sim/lip_walker.h"
+
+namespace carrot {
+
+struct StackOptions {
+  LmpcParams lmpc;
+  LipParams lip;
+  DisturbanceParams disturbances;
+  std::string policy_path;  // for --planner policy (later)
+};
+
+std::vector<std::string> PlannerNames();
+std::vector<std::string> WalkerNames();
+
+StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options);
+// The footstep controller a planner runs on (the LMPC for every planner so far).
+StatusOr<std::unique_ptr<FootstepController>> MakeController(const std::string& planner, const StackOptions& options);
+StatusOr<std::unique_ptr<Walker>> MakeWalker(const std::string& name, const StackOptions& options);
+
+}  // namespace carrot

@@ -1,0 +1,31 @@
+#include "carrot/planners/subgoal_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "carrot/core/angles.h"
+
+namespace carrot {
+
+SubgoalCommand CommandFromAction(const SubgoalAction& action, const WalkerState& walker, const SubgoalParams& params) {
+  SubgoalCommand command;
+  command.action.distance = std::clamp(action.distance, 0.0, params.max_distance);
+  command.action.direction = std::clamp(action.direction, -params.max_direction, params.max_direction);
+  const double direction = walker.heading + command.action.direction;
+  command.target = walker.com.position + command.action.distance * Eigen::Vector2d(std::cos(direction), std::sin(direction));
+  const double omega = command.action.direction / (params.horizon * params.step_duration);
+  command.turn_rates.fill(0.0);
+  for (int k = 0; k < params.horizon; ++k) command.turn_rates[k] = omega;
+  return command;
+}
+
+SubgoalAction ActionTowards(const Eigen::Vector2d& target, const WalkerState& walker, const SubgoalParams& params) {
+  const Eigen::Vector2d offset = target - walker.com.position;
+  SubgoalAction action;
+  action.distance = std::min(offset.norm(), params.max_distance);
+  action.direction = std::clamp(WrapAngle(std::atan2(offset.y(), offset.x()) - walker.heading), -params.max_direction,
+                                params.max_direction);
+  return action;
+}
+
+}  // namespace carrot

@@ -1,0 +1,53 @@
+#pragma once
+// The high level (SPEC 1, 8): once per walking step, a subgoal for the footstep controller.
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "carrot/mpc/footstep_controller.h"
+#include "carrot/perception/occupancy_grid.h"
+#include "carrot/rl/reward.h"
+#include "carrot/sim/walker.h"
+#include "carrot/world/scenario.h"
+
+namespace carrot {
+
+// What a planner sees at the start of a step.
+struct PlannerObservation {
+  const Scenario* scenario = nullptr;
+  WalkerState walker;
+  const LocalMap* local_map = nullptr;
+  int step = 0;
+};
+
+// What it commands: a target for the MPC cost and the N turning rates, plus the same command
+// expressed as a polar action (d_c, phi_c) so every method's reward is comparable.
+struct SubgoalCommand {
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();
+  std::array<double, kMaxHorizon> turn_rates{};
+  SubgoalAction action;
+};
+
+class SubgoalPlanner {
+ public:
+  virtual ~SubgoalPlanner() = default;
+  virtual std::string name() const = 0;
+  virtual void Reset(const Scenario& scenario, uint64_t seed) = 0;
+  virtual SubgoalCommand Plan(const PlannerObservation& observation) = 0;
+};
+
+struct SubgoalParams {
+  int horizon = 3;                        // N of the MPC the turning rates are spread over
+  double step_duration = 0.4;             // T, s
+  double max_distance = 3.0;              // d_c in [0, 3] m
+  double max_direction = 0.78539816339744831;  // phi_c in [-pi/4, pi/4] rad
+};
+
+// Subgoal-following mode (SPEC 1): c = p + d_c [cos(theta + phi_c), sin(theta + phi_c)] and
+// omega_k = phi_c / (N T), for any action (clipped to the action bounds).
+SubgoalCommand CommandFromAction(const SubgoalAction& action, const WalkerState& walker, const SubgoalParams& params);
+
+// The polar action that points at a world target, clipped to the action bounds.
+SubgoalAction ActionTowards(const Eigen::Vector2d& target, const WalkerState& walker, const SubgoalParams& params);
+
+}  // namespace carrot

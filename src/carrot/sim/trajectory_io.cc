@@ -1,0 +1,93 @@
+#include "carrot/sim/trajectory_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include "carrot/core/atomic_file.h"
+#include "carrot/core/version.h"
+#include "carrot/world/scenario_io.h"
+
+namespace carrot {
+namespace {
+
+nlohmann::json Xy(const Eigen::Vector2d& v) { return nlohmann::json::array({v.x(), v.y()}); }
+
+}  // namespace
+
+std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenario) {
+  nlohmann::json json;
+  json["format"] = "carrot-trajectory";
+  json["format_version"] = kTrajectoryFormatVersion;
+  json["carrot_version"] = kVersion;
+  json["scenario"] = result.scenario;
+  json["scenario_yaml"] = ScenarioToYaml(scenario);
+  json["planner"] = result.planner;
+  json["trial"] = result.trial;
+  json["seed"] = result.seed;
+  json["outcome"] = OutcomeName(result.outcome);
+  json["steps"] = result.steps;
+  json["time_s"] = result.time_s;
+  json["reward"] = result.reward;
+  json["min_clearance_m"] = result.min_clearance;
+  json["goal"] = Xy(scenario.goal);
+  json["start"] = Xy(scenario.start);
+
+  auto& path = json["path"];  // dense CoM path
+  path["t"] = nlohmann::json::array();
+  path["x"] = nlohmann::json::array();
+  path["y"] = nlohmann::json::array();
+  path["vx"] = nlohmann::json::array();
+  path["vy"] = nlohmann::json::array();
+  path["heading"] = nlohmann::json::array();
+  for (const auto& s : result.trace.path) {
+    path["t"].push_back(s.time);
+    path["x"].push_back(s.position.x());
+    path["y"].push_back(s.position.y());
+    path["vx"].push_back(s.velocity.x());
+    path["vy"].push_back(s.velocity.y());
+    path["heading"].push_back(s.heading);
+  }
+  auto& steps = json["steps_detail"];
+  steps = nlohmann::json::array();
+  for (const auto& s : result.trace.steps) {
+    nlohmann::json step;
+    step["step"] = s.step;
+    step["t"] = s.time;
+    step["com"] = Xy(s.walker.com.position);
+    step["velocity"] = Xy(s.walker.com.velocity);
+    step["heading"] = s.walker.heading;
+    step["stance"] = s.walker.stance == Stance::kLeft ? "left" : "right";
+    step["stance_foot"] = Xy(s.walker.stance_foot);
+    step["target"] = Xy(s.command.target);
+    step["action"] = {{"d_c", s.command.action.distance}, {"phi_c", s.command.action.direction}};
+    step["footstep"] = Xy(s.footstep);
+    step["turn_rate"] = s.turn_rate;
+    step["clearance_m"] = s.clearance;
+    step["d_o"] = s.nearest_obstacle_distance;
+    step["reward"] = {{"goal", s.reward.goal},         {"heading", s.reward.heading},
+                      {"action", s.reward.action},     {"velocity", s.reward.velocity},
+                      {"obstacle", s.reward.obstacle}, {"terminal", s.reward.terminal},
+                      {"total", s.reward.total}};
+    steps.push_back(step);
+  }
+  auto& solves = json["solves"];
+  solves["step"] = nlohmann::json::array();
+  solves["t"] = nlohmann::json::array();
+  solves["solve_us"] = nlohmann::json::array();
+  solves["status"] = nlohmann::json::array();
+  solves["obstacles"] = nlohmann::json::array();
+  for (const auto& s : result.trace.solves) {
+    solves["step"].push_back(s.step);
+    solves["t"].push_back(s.time);
+    solves["solve_us"].push_back(s.solve_us);
+    solves["status"].push_back(FootstepStatusName(s.status));
+    solves["obstacles"].push_back(s.obstacle_constraints);
+  }
+  return json.dump(1);
+}
+
+Status WriteEpisodeTrace(const EpisodeResult& result, const Scenario& scenario, const std::filesystem::path& folder) {
+  const std::string file = result.scenario + "-trial" + std::to_string(result.trial) + ".json";
+  return WriteFileAtomically(folder / file, EpisodeTraceJson(result, scenario));
+}
+
+}  // namespace carrot

@@ -1,0 +1,18 @@
+#pragma once
+// Episode trajectories on disk (docs/trajectory-format.md): one JSON file per episode, read by
+// the plotting and viewing tools.
+#include <filesystem>
+#include <string>
+
+#include "carrot/sim/episode.h"
+#include "carrot/world/scenario.h"
+
+namespace carrot {
+
+inline constexpr int kTrajectoryFormatVersion = 1;
+
+std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenario);
+// Writes `<folder>/<scenario>-trial<k>.json` atomically.
+Status WriteEpisodeTrace(const EpisodeResult& result, const Scenario& scenario, const std::filesystem::path& folder);
+
+}  // namespace carrot

@@ -1,0 +1,38 @@
+#pragma once
+// A walker executes footsteps: the embedded LIP simulator now, the MuJoCo body later.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "carrot/lip/lip_model.h"
+
+namespace carrot {
+
+struct WalkerState {
+  ComState com;                 // world frame
+  double heading = 0.0;         // rad
+  double turn_rate = 0.0;       // omega of the step in progress, rad/s
+  Stance stance = Stance::kLeft;
+  Eigen::Vector2d stance_foot = Eigen::Vector2d::Zero();
+  double time_in_step = 0.0;    // s
+  int steps = 0;                // touchdowns so far
+  double time = 0.0;            // s since reset
+};
+
+class Walker {
+ public:
+  virtual ~Walker() = default;
+  virtual std::string name() const = 0;
+  virtual void Reset(const WalkerState& initial, uint64_t seed) = 0;
+  virtual const WalkerState& state() const = 0;
+  // Advances time by dt (within the current step).
+  virtual void Advance(double dt) = 0;
+  // Ends the step: the swing foot lands at `foot` and the next step turns at `turn_rate`.
+  // Returns false when the walker cannot continue (a fall).
+  virtual bool Touchdown(const Eigen::Vector2d& foot, double turn_rate) = 0;
+};
+
+// Initial state at rest: CoM above the stance foot at `position`, facing `heading`.
+WalkerState RestingState(const Eigen::Vector2d& position, double heading);
+
+}  // namespace carrot

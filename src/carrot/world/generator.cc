@@ -1,0 +1,185 @@
+#include "carrot/world/generator.h"
+
+#include <array>
+#include <cmath>
+#include <deque>
+
+#include "carrot/core/angles.h"
+
+namespace carrot {
+namespace {
+
+// Rounds to 1 mm / 1 mrad so files are short and read back exactly.
+double Round3(double value) { return std::round(value * 1000.0) / 1000.0; }
+
+}  // namespace
+
+double DeterministicRng::Uniform(double low, double high) {
+  const double unit = static_cast<double>(engine_() >> 11) * 0x1.0p-53;  // [0, 1)
+  return low + (high - low) * unit;
+}
+
+int DeterministicRng::UniformInt(int low, int high) {
+  const uint64_t span = static_cast<uint64_t>(high - low) + 1;
+  return low + static_cast<int>(engine_() % span);
+}
+
+double DeterministicRng::Normal(double mean, double stddev) {
+  // Box-Muller on our own uniforms (std::normal_distribution differs between libraries).
+  const double u1 = 1.0 - Uniform(0.0, 1.0);
+  const double u2 = Uniform(0.0, 1.0);
+  return mean + stddev * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+}
+
+uint64_t MixSeed(uint64_t seed, uint64_t index) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params) {
+  const Eigen::Vector2d center(Round3(rng.Uniform(params.center_min, params.center_max)),
+                               Round3(rng.Uniform(params.center_min, params.center_max)));
+  switch (rng.UniformInt(0, 2)) {
+    case 0: {
+      Circle circle{center, Round3(rng.Uniform(params.circle_radius_min, params.circle_radius_max))};
+      return Obstacle::MakeCircle(circle).value();
+    }
+    case 1: {
+      Ellipse ellipse;
+      ellipse.center = center;
+      ellipse.radii = {Round3(rng.Uniform(params.ellipse_major_min, params.ellipse_major_max)),
+                       Round3(rng.Uniform(params.ellipse_minor_min, params.ellipse_minor_max))};
+      ellipse.angle = Round3(rng.Uniform(-kPi / 2, kPi / 2));
+      return Obstacle::MakeEllipse(ellipse).value();
+    }
+    default: {
+      // Random angles around the centre, sorted, give a simple (star-shaped) polygon.
+      const int count = rng.UniformInt(params.polygon_vertices_min, params.polygon_vertices_max);
+      const double radius = rng.Uniform(params.polygon_radius_min, params.polygon_radius_max);
+      for (;;) {
+        std::vector<double> angles(count);
+        for (auto& a : angles) a = rng.Uniform(0.0, 2.0 * kPi);
+        std::sort(angles.begin(), angles.end());
+        Polygon polygon;
+        for (double a : angles) {
+          const double r = radius * rng.Uniform(0.6, 1.0);  // some non-convex polygons
+          polygon.vertices.emplace_back(Round3(center.x() + r * std::cos(a)), Round3(center.y() + r * std::sin(a)));
+        }
+        auto obstacle = Obstacle::MakePolygon(polygon);
+        // Refuse slivers: the polygon must cover at least 15 % of its circumscribed disc.
+        if (obstacle.ok() && std::abs(SignedArea(obstacle->polygon().vertices)) > 0.15 * kPi * radius * radius)
+          return obstacle.value();
+      }
+    }
+  }
+}
+
+Scenario GenerateScenario(const std::string& name, int obstacle_count, const std::optional<Eigen::Vector2d>& goal,
+                          uint64_t seed, const GeneratorParams& params) {
+  DeterministicRng rng(seed);
+  for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
+    Scenario scenario;
+    scenario.name = name;
+    scenario.start = Eigen::Vector2d::Zero();
+    if (goal) {
+      scenario.goal = *goal;
+    } else {
+      do {
+        scenario.goal = {Round3(rng.Uniform(params.area_min, params.area_max)),
+                         Round3(rng.Uniform(params.area_min, params.area_max))};
+      } while ((scenario.goal - scenario.start).norm() < params.goal_min_distance);
+    }
+    bool placed_all = true;
+    for (int i = 0; i < obstacle_count && placed_all; ++i) {
+      placed_all = false;
+      for (int tries = 0; tries < 200; ++tries) {
+        Obstacle obstacle = RandomObstacle(rng, params);
+        if (obstacle.SignedDistance(scenario.start) >= params.endpoint_clearance &&
+            obstacle.SignedDistance(scenario.goal) >= params.endpoint_clearance) {
+          scenario.obstacles.push_back(std::move(obstacle));
+          placed_all = true;
+          break;
+        }
+      }
+    }
+    if (placed_all && HasCollisionFreePath(scenario, params)) return scenario;
+  }
+  // With the defaults this never happens; a wrong parameter set should not loop forever.
+  Scenario empty;
+  empty.name = name;
+  empty.goal = goal.value_or(Eigen::Vector2d(params.area_max, params.area_max));
+  return empty;
+}
+
+std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const GeneratorParams& params) {
+  std::vector<Scenario> suite;
+  char name[32];
+  if (kind == SuiteKind::kTrain) {
+    constexpr std::array<int, 5> kObstacleCounts = {0, 1, 2, 6, 8};
+    int index = 0;
+    for (int count : kObstacleCounts) {
+      for (int i = 0; i < 10; ++i, ++index) {
+        std::snprintf(name, sizeof(name), "train-%02d", index);
+        suite.push_back(GenerateScenario(name, count, std::nullopt, MixSeed(seed, index), params));
+      }
+    }
+  } else {
+    for (int index = 0; index < 25; ++index) {
+      std::snprintf(name, sizeof(name), "unseen-%02d", index);
+      suite.push_back(GenerateScenario(name, 8, Eigen::Vector2d(10.0, 10.0), MixSeed(seed, index), params));
+    }
+  }
+  return suite;
+}
+
+std::optional<std::vector<Scenario>> EmbeddedSuite(const std::string& name) {
+  if (name == "train") return GenerateSuite(SuiteKind::kTrain, kTrainSeed);
+  if (name == "unseen") return GenerateSuite(SuiteKind::kUnseen, kUnseenSeed);
+  return std::nullopt;
+}
+
+bool HasCollisionFreePath(const Scenario& scenario, const GeneratorParams& params) {
+  const double low = params.area_min - params.path_margin_outside;
+  const double high = params.area_max + params.path_margin_outside;
+  const double cell = params.path_resolution;
+  const int size = static_cast<int>(std::ceil((high - low) / cell));
+  auto index_of = [&](const Eigen::Vector2d& p) {
+    const int ix = std::clamp(static_cast<int>((p.x() - low) / cell), 0, size - 1);
+    const int iy = std::clamp(static_cast<int>((p.y() - low) / cell), 0, size - 1);
+    return std::array<int, 2>{ix, iy};
+  };
+  auto free = [&](int ix, int iy) {
+    const Eigen::Vector2d p(low + (ix + 0.5) * cell, low + (iy + 0.5) * cell);
+    for (const auto& obstacle : scenario.obstacles) {
+      if ((p - obstacle.bounding_center()).norm() > obstacle.bounding_radius() + params.path_inflation) continue;
+      if (obstacle.SignedDistance(p) < params.path_inflation) return false;
+    }
+    return true;
+  };
+  const auto start = index_of(scenario.start);
+  const auto goal = index_of(scenario.goal);
+  std::vector<uint8_t> visited(static_cast<size_t>(size) * size, 0);
+  std::deque<std::array<int, 2>> frontier;
+  if (!free(start[0], start[1]) || !free(goal[0], goal[1])) return false;
+  frontier.push_back(start);
+  visited[start[1] * size + start[0]] = 1;
+  constexpr int kSteps[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  while (!frontier.empty()) {
+    const auto current = frontier.front();
+    frontier.pop_front();
+    if (current == goal) return true;
+    for (const auto& step : kSteps) {
+      const int nx = current[0] + step[0], ny = current[1] + step[1];
+      if (nx < 0 || ny < 0 || nx >= size || ny >= size) continue;
+      uint8_t& seen = visited[ny * size + nx];
+      if (seen) continue;
+      seen = 1;
+      if (free(nx, ny)) frontier.push_back({nx, ny});
+    }
+  }
+  return false;
+}
+
+}  // namespace carrot

@@ -1,0 +1,76 @@
+#pragma once
+// Random scenario generator and the two embedded suites (SPEC 2). Every draw goes through
+// DeterministicRng, whose output is fixed by the C++ standard's mt19937_64 and our own
+// integer-to-real conversion, so the suites are identical on every machine.
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "carrot/world/scenario.h"
+
+namespace carrot {
+
+class DeterministicRng {
+ public:
+  explicit DeterministicRng(uint64_t seed) : engine_(seed) {}
+  double Uniform(double low, double high);  // [low, high)
+  int UniformInt(int low, int high);        // [low, high]
+  double Normal(double mean, double stddev);
+  uint64_t NextU64() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+// Mixes a base seed with an index (splitmix64), so scenario i of a suite has its own stream.
+uint64_t MixSeed(uint64_t seed, uint64_t index);
+
+struct GeneratorParams {
+  double area_min = 0.0;                 // obstacle area [0, 10]^2, m (SPEC 2)
+  double area_max = 10.0;
+  double center_min = 1.0;               // obstacle centres uniform in [1, 9]^2, m
+  double center_max = 9.0;
+  double circle_radius_min = 0.3;        // m
+  double circle_radius_max = 1.0;
+  double ellipse_major_min = 0.3;        // first semi-axis U[0.3, 1.2] m
+  double ellipse_major_max = 1.2;
+  double ellipse_minor_min = 0.2;        // second semi-axis U[0.2, 0.8] m
+  double ellipse_minor_max = 0.8;
+  int polygon_vertices_min = 3;
+  int polygon_vertices_max = 7;
+  double polygon_radius_min = 0.4;       // circumradius, m
+  double polygon_radius_max = 1.2;
+  double endpoint_clearance = 0.8;       // no obstacle within 0.8 m of start or goal, m
+  double goal_min_distance = 6.0;        // random goals at least 6 m from the start, m
+  double path_inflation = 0.30;          // r_robot 0.25 m + 0.05 m margin for the path check, m
+  double path_resolution = 0.05;         // grid cell of the path check, m
+  double path_margin_outside = 2.0;      // the robot may walk this far outside the area, m
+  int max_attempts = 1000;               // redraws per scenario before giving up
+};
+
+enum class SuiteKind { kTrain, kUnseen };
+
+inline constexpr uint64_t kTrainSeed = 20250101;   // default seed of the embedded train suite
+inline constexpr uint64_t kUnseenSeed = 20250202;  // default seed of the embedded unseen suite
+
+// One random obstacle of a random type (circle, ellipse, polygon), centred in the area.
+Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params);
+
+// Scenario with `obstacle_count` obstacles; `goal` fixed, or random when empty.
+Scenario GenerateScenario(const std::string& name, int obstacle_count, const std::optional<Eigen::Vector2d>& goal,
+                          uint64_t seed, const GeneratorParams& params = {});
+
+// train: 50 scenarios (10 each with 0, 1, 2, 6, 8 obstacles, random goals);
+// unseen: 25 scenarios with 8 obstacles and goal (10, 10).
+std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const GeneratorParams& params = {});
+
+// "train" / "unseen" with their default seeds; nullopt for any other name.
+std::optional<std::vector<Scenario>> EmbeddedSuite(const std::string& name);
+
+// True when a grid search finds a path from start to goal whose cells all keep `inflation`
+// clearance from every obstacle (4-connected grid of `resolution`).
+bool HasCollisionFreePath(const Scenario& scenario, const GeneratorParams& params);
+
+}  // namespace carrot

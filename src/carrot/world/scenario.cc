@@ -1,0 +1,38 @@
+#include "carrot/world/scenario.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace carrot {
+
+double Scenario::InitialHeading() const {
+  if (start_heading) return *start_heading;
+  const Eigen::Vector2d to_goal = goal - start;
+  return to_goal.norm() > 1e-9 ? std::atan2(to_goal.y(), to_goal.x()) : 0.0;
+}
+
+double Scenario::Clearance(const Eigen::Vector2d& point) const {
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const auto& obstacle : obstacles) clearance = std::min(clearance, obstacle.SignedDistance(point));
+  return clearance;
+}
+
+Status ValidateScenario(const Scenario& scenario) {
+  if (!std::isfinite(scenario.start.x()) || !std::isfinite(scenario.start.y()))
+    return Status::Error("start: non-finite number");
+  if (!std::isfinite(scenario.goal.x()) || !std::isfinite(scenario.goal.y()))
+    return Status::Error("goal: non-finite number");
+  if (scenario.start_heading && !std::isfinite(*scenario.start_heading))
+    return Status::Error("start.heading: non-finite number");
+  for (size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const std::string entry = "obstacles[" + std::to_string(i) + "]";
+    if (scenario.obstacles[i].SignedDistance(scenario.start) <= 0.0)
+      return Status::Error(entry + ": start lies inside this obstacle");
+    if (scenario.obstacles[i].SignedDistance(scenario.goal) <= 0.0)
+      return Status::Error(entry + ": goal lies inside this obstacle");
+  }
+  return Status::Ok();
+}
+
+}  // namespace carrot

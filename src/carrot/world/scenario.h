@@ -1,0 +1,27 @@
+#pragma once
+// A navigation scenario (SPEC 2): start, goal and obstacles in the world frame.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "carrot/world/geometry.h"
+
+namespace carrot {
+
+struct Scenario {
+  std::string name;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  std::optional<double> start_heading;  // rad; default: facing the goal
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  std::vector<Obstacle> obstacles;
+
+  double InitialHeading() const;
+  // Smallest signed distance from `point` to any obstacle (+inf without obstacles).
+  double Clearance(const Eigen::Vector2d& point) const;
+};
+
+// Checks the cross-field rules (start and goal outside every obstacle, finite values).
+Status ValidateScenario(const Scenario& scenario);
+
+}  // namespace carrot

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(carrot_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE carrot_eval GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+carrot_test(world_test world/geometry_test.cc world/scenario_io_test.cc world/generator_test.cc)
+target_compile_definitions(world_test PRIVATE CARROT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+carrot_test(perception_test perception/occupancy_grid_test.cc)
+carrot_test(lip_test lip/lip_model_test.cc)
+carrot_test(mpc_test mpc/lmpc_test.cc)
+carrot_test(rl_test rl/reward_test.cc)
+carrot_test(sim_test sim/episode_test.cc)
+carrot_test(eval_test eval/metrics_test.cc)
