@@ -117,32 +117,32 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
   report.lmpc_ms = ComputeTimingStats(full_ms);
   report.lmpc_all_ms = ComputeTimingStats(all_ms);
 
-  // IPOPT on the same QPs (build included on both sides, each solver warm-started from its own
-  // previous answer along the sequence).
+  // IPOPT on the same QPs: the LMPC as it runs in the loop (build + warm-started ALGLIB solve)
+  // against building the identical QP and solving it with IPOPT from IPOPT's previous answer.
   {
+    Lmpc lmpc(params);
     Lmpc builder(params);
     auto ipopt = MakeIpoptQpSolver();
-    auto alglib = MakeAlglibQpSolver(params.solver);
     QpProblem problem;
     FootstepPlan plan;
-    Eigen::VectorXd ipopt_z, alglib_z;
+    Eigen::VectorXd ipopt_z, lmpc_z;
     std::vector<double> ipopt_ms, alglib_ms;
-    bool have_ipopt = false, have_alglib = false;
-    for (size_t i = 0; i < inputs.size() && static_cast<int>(ipopt_ms.size()) < options.ipopt_samples; ++i) {
-      if (in_range[i] < options.required_obstacles) continue;
-      auto t0 = Clock::now();
-      builder.BuildProblem(inputs[i], &problem, &plan);
-      const QpResult a = alglib->Solve(problem, have_alglib, &alglib_z);
-      auto t1 = Clock::now();
+    bool have_ipopt = false;
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      const FootstepPlan& solved = lmpc.Solve(inputs[i]);  // keeps the LMPC's warm start realistic
+      if (in_range[i] < options.required_obstacles || static_cast<int>(ipopt_ms.size()) >= options.ipopt_samples)
+        continue;
+      alglib_ms.push_back(solved.solve_time_us / 1000.0);
+      const auto t0 = Clock::now();
       builder.BuildProblem(inputs[i], &problem, &plan);
       const QpResult b = ipopt->Solve(problem, have_ipopt, &ipopt_z);
-      auto t2 = Clock::now();
-      have_alglib = a.status == QpStatus::kSolved;
+      ipopt_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       have_ipopt = b.status == QpStatus::kSolved;
-      alglib_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-      ipopt_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-      if (have_alglib && have_ipopt) {
-        const double fa = problem.Objective(alglib_z), fb = problem.Objective(ipopt_z);
+      if (have_ipopt && IsUsable(solved.status)) {
+        lmpc_z.resize(problem.variables());
+        for (int k = 0; k < solved.horizon; ++k) lmpc_z.segment<2>(2 * k) = solved.footsteps[k];
+        lmpc_z(2 * solved.horizon) = solved.slack;
+        const double fa = problem.Objective(lmpc_z), fb = problem.Objective(ipopt_z);
         report.max_objective_gap = std::max(report.max_objective_gap, std::abs(fa - fb) / std::max(1.0, std::abs(fb)));
       }
     }
@@ -190,7 +190,7 @@ std::string BenchReportJson(const BenchReport& report) {
   json["lmpc_ms"]["obstacles_in_range"] = 8;
   json["lmpc_all_ms"] = StatsJson(report.lmpc_all_ms);
   json["ipopt_qp_ms"] = StatsJson(report.ipopt_ms);
-  json["alglib_on_ipopt_subset_ms"] = StatsJson(report.ipopt_lmpc_ms);
+  json["lmpc_on_ipopt_subset_ms"] = StatsJson(report.ipopt_lmpc_ms);
   json["ipopt_over_lmpc_median"] = report.ipopt_ratio_median;
   json["ipopt_over_lmpc_mean"] = report.ipopt_ratio_mean;
   json["max_relative_objective_gap"] = report.max_objective_gap;
@@ -214,7 +214,7 @@ std::string BenchReportText(const BenchReport& report) {
   row("LMPC solve, 8 obstacles in range", report.lmpc_ms, "ms");
   row("LMPC solve, all recorded", report.lmpc_all_ms, "ms");
   row("IPOPT, same QPs", report.ipopt_ms, "ms");
-  row("ALGLIB, same QPs", report.ipopt_lmpc_ms, "ms");
+  row("LMPC (ALGLIB), same QPs", report.ipopt_lmpc_ms, "ms");
   out.precision(1);
   out << "  IPOPT / ALGLIB: median " << report.ipopt_ratio_median << "x, mean " << report.ipopt_ratio_mean << "x\n";
   out.precision(4);

@@ -186,6 +186,44 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
   for (int k = 0; k < steps; ++k) plan->turn_rates[k] = input.turn_rates[k];
 }
 
+void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep,
+                            Eigen::VectorXd* z) const {
+  // Footsteps from the LIP step map solved for a target end-of-step velocity that lies inside
+  // the velocity box: v_{k+1} = beta S (p_k - f_k) + C v_k  =>  f_k = p_k + (C v_k - v*) / (beta S).
+  const int steps = params_.horizon;
+  const double c = lip_.cosh_step(), bs = lip_.beta() * lip_.sinh_step();
+  ComState state = plan.predicted[0];
+  double stance_sign = -StanceSign(input.stance);
+  for (int k = 0; k < steps; ++k, stance_sign = -stance_sign) {
+    Eigen::Vector2d foot;
+    if (k < keep) {
+      foot = z->segment<2>(2 * k);
+    } else {
+      const double th = plan.predicted_heading[k];
+      const Eigen::Vector2d forward(std::cos(th), std::sin(th)), lateral(-std::sin(th), std::cos(th));
+      const double forward_max = std::min(params_.forward_velocity_max,
+                                          params_.forward_velocity_max - params_.maneuver_alpha / kPi * std::abs(input.turn_rates[k]));
+      const double forward_target = std::clamp(forward.dot(state.velocity), params_.forward_velocity_min, forward_max);
+      const double lateral_target =
+          stance_sign * std::clamp(std::abs(lateral.dot(state.velocity)), params_.lateral_velocity_min,
+                                   0.5 * (params_.lateral_velocity_min + params_.lateral_velocity_max));
+      const Eigen::Vector2d target = forward_target * forward + lateral_target * lateral;
+      Eigen::Vector2d offset = (c * state.velocity - target) / bs;  // f_k - p_k
+      const double along = std::clamp(forward.dot(offset), -params_.reach, params_.reach);
+      const double across = std::clamp(lateral.dot(offset), -params_.reach, params_.reach);
+      foot = state.position + along * forward + across * lateral;
+    }
+    z->segment<2>(2 * k) = foot;
+    state = lip_.Evolve(state, foot, lip_.step_duration());
+  }
+  // Slack just large enough for the obstacle rows at this point.
+  const int slack = 2 * steps;
+  (*z)(slack) = 0.0;
+  double need = 0.0;
+  for (int r = 4 * steps; r < problem_.rows; ++r) need = std::max(need, problem_.lower(r) - problem_.constraints.row(r).dot(*z));
+  (*z)(slack) = need;
+}
+
 void Lmpc::Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, FootstepPlan* plan) const {
   (void)input;
   const int steps = params_.horizon;
@@ -209,14 +247,23 @@ const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
   const auto begin = std::chrono::steady_clock::now();
   FootstepPlan plan;
   BuildProblem(input, &problem_, &plan);
+  // Warm start (BLEIC is fast from a feasible point and slow from an infeasible one):
+  // within a step, the previous answer; at a new step, the previous answer shifted by one
+  // footstep with a kinematically consistent last footstep; else a feasible-by-construction rollout.
   if (has_solution_ && input.stance != last_stance_) {
-    // A new step began: the old f_1, f_2 become f_0, f_1 of the warm start.
-    const int steps = params_.horizon;
-    for (int k = 0; k + 1 < steps; ++k) solution_.segment<2>(2 * k) = solution_.segment<2>(2 * k + 2);
-    solution_(2 * steps) = 0.0;
+    for (int k = 0; k + 1 < params_.horizon; ++k) solution_.segment<2>(2 * k) = solution_.segment<2>(2 * k + 2);
+    RolloutWarmStart(input, plan, params_.horizon - 1, &solution_);
+  } else if (!has_solution_) {
+    RolloutWarmStart(input, plan, 0, &solution_);
+  }
+  if (problem_.MaxViolation(solution_) > params_.feasibility_tolerance) {
+    Eigen::VectorXd rollout = solution_;
+    RolloutWarmStart(input, plan, 0, &rollout);
+    if (problem_.MaxViolation(rollout) < problem_.MaxViolation(solution_)) solution_ = rollout;
   }
   last_stance_ = input.stance;
-  const QpResult result = solver_->Solve(problem_, has_solution_, &solution_);
+  const bool warm = true;
+  const QpResult result = solver_->Solve(problem_, warm, &solution_);
   Evaluate(input, solution_, &plan);
   plan.iterations = result.iterations;
   if (result.status == QpStatus::kInfeasible || plan.max_violation > params_.feasibility_tolerance * 100.0) {

@@ -47,6 +47,9 @@ class Lmpc final : public FootstepController {
   int variables() const { return 2 * params_.horizon + 1; }
 
  private:
+  // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc).
+  void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, Eigen::VectorXd* z) const;
+
   LmpcParams params_;
   LipModel lip_;
   // Step-boundary position/velocity coefficient of footstep j in x_k (same on both axes).
