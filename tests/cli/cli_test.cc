@@ -1,0 +1,92 @@
+// End-to-end checks of the carrot binary: exit codes, one-line errors and JSON output.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CommandResult {
+  int exit_code = 0;
+  std::string output;
+};
+
+CommandResult RunCarrot(const std::string& arguments, bool capture_stderr) {
+  const std::string command =
+      std::string(CARROT_BINARY) + " " + arguments + (capture_stderr ? " 2>&1 >/dev/null" : " 2>/dev/null");
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+std::filesystem::path TempFile(const std::string& name, const std::string& contents) {
+  const auto path = std::filesystem::path(testing::TempDir()) / name;
+  std::ofstream(path) << contents;
+  return path;
+}
+
+TEST(Cli, MalformedScenarioGivesOneLineNamingFileEntryAndProblem) {
+  const auto path = TempFile("bad_type.yaml",
+                             "name: bad\nstart: {x: 0, y: 0}\ngoal: {x: 5, y: 5}\n"
+                             "obstacles:\n  - {type: circle, center: [2, 2], radius: 0.5}\n"
+                             "  - {type: square, center: [3, 3]}\n");
+  const CommandResult result = RunCarrot("run --planner lmpc --scenario " + path.string(), true);
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.output.find("bad_type.yaml"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("obstacles[1]"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("unknown type 'square'"), std::string::npos) << result.output;
+  EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
+}
+
+TEST(Cli, UnknownPlannerAndMissingSuiteFail) {
+  EXPECT_NE(RunCarrot("run --planner teleport --suite train", true).exit_code, 0);
+  EXPECT_NE(RunCarrot("run --planner lmpc --suite no/such/folder", true).exit_code, 0);
+  EXPECT_NE(RunCarrot("run --planner lmpc", true).exit_code, 0);
+}
+
+TEST(Cli, RunJsonHasTheContractFields) {
+  const auto path = TempFile("two.yaml",
+                             "- {name: s0, start: {x: 0, y: 0}, goal: {x: 4, y: 0}}\n"
+                             "- {name: s1, start: {x: 0, y: 0}, goal: {x: 0, y: 4}, obstacles: "
+                             "[{type: circle, center: [0.2, 2.0], radius: 0.4}]}\n");
+  const CommandResult result = RunCarrot("run --planner lmpc --scenario " + path.string() + " --trials 2 --json", false);
+  ASSERT_EQ(result.exit_code, 0);
+  const nlohmann::json json = nlohmann::json::parse(result.output);
+  for (const char* key : {"planner", "suite", "trials", "success_rate", "success_rate_std", "accumulated_reward",
+                          "accumulated_reward_std", "episodes"})
+    EXPECT_TRUE(json.contains(key)) << key;
+  EXPECT_EQ(json["trials"], 2);
+  ASSERT_EQ(json["episodes"].size(), 4u);
+  for (const auto& e : json["episodes"]) {
+    for (const char* key : {"scenario", "trial", "outcome", "steps", "time_s", "reward"})
+      EXPECT_TRUE(e.contains(key)) << key;
+  }
+  EXPECT_NEAR(json["success_rate"].get<double>(), 1.0, 1e-12);
+}
+
+TEST(Cli, ScenariosCommandIsDeterministic) {
+  const auto a = std::filesystem::path(testing::TempDir()) / "suite_a";
+  const auto b = std::filesystem::path(testing::TempDir()) / "suite_b";
+  ASSERT_EQ(RunCarrot("scenarios --suite unseen --out " + a.string(), true).exit_code, 0);
+  ASSERT_EQ(RunCarrot("scenarios --suite unseen --out " + b.string(), true).exit_code, 0);
+  int files = 0;
+  for (const auto& item : std::filesystem::directory_iterator(a)) {
+    std::ifstream fa(item.path()), fb(b / item.path().filename());
+    const std::string ta((std::istreambuf_iterator<char>(fa)), {}), tb((std::istreambuf_iterator<char>(fb)), {});
+    EXPECT_EQ(ta, tb) << item.path().filename();
+    ++files;
+  }
+  EXPECT_EQ(files, 25);
+  // The written folder loads back as a suite.
+  EXPECT_EQ(RunCarrot("run --planner lmpc --suite-dir " + a.string() + " --max-steps 2 --quiet", true).exit_code, 0);
+}
+
+}  // namespace

@@ -1,0 +1,196 @@
+#include "carrot/mpc/lmpc.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "carrot/core/angles.h"
+#include "carrot/eval/benchmarks.h"
+#include "carrot/world/generator.h"
+
+namespace carrot {
+namespace {
+
+// Independent check of every constraint family of SPEC 5 on a plan, from the plan's footsteps
+// only (re-simulated with the closed form). Returns the largest violation of the hard constraints.
+double KinematicViolation(const FootstepInput& input, const FootstepPlan& plan, const LmpcParams& p) {
+  const LipModel lip;
+  const double remaining = lip.step_duration() - input.time_in_step;
+  ComState state = lip.Evolve(input.com, input.stance_foot, remaining);
+  double heading = input.heading + remaining * input.current_turn_rate;
+  double sign = -StanceSign(input.stance);
+  double worst = 0.0;
+  for (int k = 0; k < plan.horizon; ++k, sign = -sign) {
+    const Eigen::Vector2d f = plan.footsteps[k];
+    const Eigen::Vector2d rel = ToLocal(f - state.position, heading);
+    worst = std::max({worst, std::abs(rel.x()) - p.reach, std::abs(rel.y()) - p.reach});
+    const ComState next = lip.Evolve(state, f, lip.step_duration());
+    const Eigen::Vector2d v = ToLocal(next.velocity, heading);
+    const double vmax = p.forward_velocity_max - p.maneuver_alpha / kPi * std::abs(input.turn_rates[k]);
+    worst = std::max({worst, p.forward_velocity_min - v.x(), v.x() - std::min(vmax, p.forward_velocity_max)});
+    worst = std::max({worst, p.lateral_velocity_min - sign * v.y(), sign * v.y() - p.lateral_velocity_max});
+    state = next;
+    heading += lip.step_duration() * input.turn_rates[k];
+  }
+  return worst;
+}
+
+double CbfViolation(const FootstepInput& input, const FootstepPlan& plan, const LmpcParams& p) {
+  double worst = 0.0;
+  for (const auto& obstacle : *input.obstacles) {
+    const BoundaryPoint b = obstacle.HullQuery(input.com.position);
+    if (b.signed_distance > p.obstacle_range) continue;
+    auto h = [&](const Eigen::Vector2d& q) { return b.normal.dot(q - b.closest) - p.robot_radius - p.cbf_margin; };
+    for (int k = 0; k < plan.horizon; ++k) {
+      const double condition = h(plan.predicted[k + 1].position) + (p.cbf_gamma - 1.0) * h(plan.predicted[k].position);
+      worst = std::max(worst, -condition);
+    }
+  }
+  return worst;
+}
+
+class RecordedInputs : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto suite = *EmbeddedSuite("unseen");
+    suite.resize(4);
+    scenarios_ = new std::vector<Scenario>(suite);
+    inputs_ = new std::vector<FootstepInput>(RecordLmpcInputs(*scenarios_));
+  }
+  static void TearDownTestSuite() {
+    delete inputs_;
+    delete scenarios_;
+  }
+  static std::vector<Scenario>* scenarios_;
+  static std::vector<FootstepInput>* inputs_;
+};
+std::vector<Scenario>* RecordedInputs::scenarios_ = nullptr;
+std::vector<FootstepInput>* RecordedInputs::inputs_ = nullptr;
+
+TEST_F(RecordedInputs, EveryConstraintHoldsOnSolvedQps) {
+  const LmpcParams params;
+  Lmpc lmpc(params);
+  int optimal = 0, with_obstacles = 0;
+  for (const auto& input : *inputs_) {
+    const FootstepPlan& plan = lmpc.Solve(input);
+    ASSERT_TRUE(IsUsable(plan.status)) << FootstepStatusName(plan.status);
+    EXPECT_LE(KinematicViolation(input, plan, params), 1e-5);
+    if (plan.status == FootstepStatus::kOptimal) {
+      ++optimal;
+      EXPECT_LE(CbfViolation(input, plan, params), 1e-5);
+      if (plan.obstacle_constraints > 0) ++with_obstacles;
+    }
+  }
+  EXPECT_GT(optimal, 0.95 * inputs_->size());
+  EXPECT_GT(with_obstacles, 100);
+}
+
+TEST_F(RecordedInputs, ObjectiveNoWorseThanPerturbedFeasiblePoints) {
+  Lmpc lmpc;
+  QpProblem problem;
+  FootstepPlan scratch;
+  DeterministicRng rng(3);
+  int compared = 0;
+  for (size_t i = 0; i < inputs_->size(); i += 37) {
+    const FootstepPlan& plan = lmpc.Solve((*inputs_)[i]);
+    if (plan.status != FootstepStatus::kOptimal) continue;
+    lmpc.BuildProblem((*inputs_)[i], &problem, &scratch);
+    Eigen::VectorXd z(lmpc.variables());
+    for (int k = 0; k < plan.horizon; ++k) z.segment<2>(2 * k) = plan.footsteps[k];
+    z(2 * plan.horizon) = plan.slack;
+    const double optimum = problem.Objective(z);
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::VectorXd perturbed = z;
+      for (int j = 0; j < z.size(); ++j) perturbed(j) += rng.Uniform(-0.02, 0.02);
+      perturbed(z.size() - 1) = std::max(0.0, perturbed(z.size() - 1));
+      if (problem.MaxViolation(perturbed) > 0.0) continue;
+      ++compared;
+      EXPECT_GE(problem.Objective(perturbed), optimum - 1e-7);
+    }
+  }
+  EXPECT_GT(compared, 50);
+}
+
+TEST_F(RecordedInputs, AgreesWithIpoptOnTheSameQp) {
+  Lmpc lmpc;
+  QpProblem problem;
+  FootstepPlan scratch;
+  auto ipopt = MakeIpoptQpSolver();
+  int compared = 0;
+  for (size_t i = 0; i < inputs_->size(); i += 53) {
+    const FootstepPlan& plan = lmpc.Solve((*inputs_)[i]);
+    if (plan.status != FootstepStatus::kOptimal) continue;
+    lmpc.BuildProblem((*inputs_)[i], &problem, &scratch);
+    Eigen::VectorXd z(lmpc.variables()), reference;
+    for (int k = 0; k < plan.horizon; ++k) z.segment<2>(2 * k) = plan.footsteps[k];
+    z(2 * plan.horizon) = plan.slack;
+    ASSERT_EQ(ipopt->Solve(problem, false, &reference).status, QpStatus::kSolved);
+    EXPECT_NEAR(problem.Objective(z), problem.Objective(reference), 1e-5 * std::max(1.0, std::abs(problem.Objective(reference))));
+    EXPECT_NEAR((z.head(6) - reference.head(6)).norm(), 0.0, 5e-3);  // flat cost directions: mm
+    ++compared;
+  }
+  EXPECT_GT(compared, 5);
+}
+
+FootstepInput WalkingInput(const std::vector<Obstacle>* obstacles) {
+  FootstepInput input;
+  // Mid-step of a periodic LIP gait (0.5 m/s forward and 0.2 m/s sway at step ends):
+  // the CoM is above the right foot's forward position and 0.096 m to its left, at rest laterally.
+  input.com = {{0.0, 0.0}, {0.417, 0.0}};
+  input.stance = Stance::kRight;
+  input.stance_foot = {0.0, -0.096};
+  input.time_in_step = 0.2;
+  input.target = {5.0, 0.0};
+  input.obstacles = obstacles;
+  return input;
+}
+
+TEST(Lmpc, ImpossibleSpeedIsReportedInfeasible) {
+  const std::vector<Obstacle> none;
+  FootstepInput input = WalkingInput(&none);
+  input.com.velocity = {4.0, 0.0};  // far beyond what one 0.17 m step can stop
+  Lmpc lmpc;
+  EXPECT_EQ(lmpc.Solve(input).status, FootstepStatus::kInfeasible);
+}
+
+TEST(Lmpc, ObstacleTooCloseUsesSlackButKeepsKinematics) {
+  std::vector<Obstacle> obstacles = {Obstacle::MakeCircle({{0.6, 0.0}, 0.4}).value()};
+  FootstepInput input = WalkingInput(&obstacles);
+  Lmpc lmpc;
+  const FootstepPlan& plan = lmpc.Solve(input);
+  ASSERT_EQ(plan.status, FootstepStatus::kObstacleRelaxed);
+  EXPECT_GT(plan.slack, 1e-3);
+  EXPECT_LE(KinematicViolation(input, plan, lmpc.params()), 1e-5);
+}
+
+TEST(Lmpc, FreeWalkHeadsForTheTarget) {
+  const std::vector<Obstacle> none;
+  FootstepInput input = WalkingInput(&none);
+  Lmpc lmpc;
+  const FootstepPlan& plan = lmpc.Solve(input);
+  ASSERT_EQ(plan.status, FootstepStatus::kOptimal);
+  EXPECT_EQ(plan.obstacle_constraints, 0);
+  // Walking forward: each boundary CoM moves toward the target.
+  for (int k = 0; k < plan.horizon; ++k) EXPECT_GT(plan.predicted[k + 1].position.x(), plan.predicted[k].position.x());
+  // Lateral sway alternates with the stance foot: right stance ends moving left (+y).
+  const LipModel lip;
+  EXPECT_GT(plan.predicted[1].velocity.y() * (-StanceSign(input.stance)), 0.0);
+}
+
+TEST(Lmpc, TurningLimitsForwardSpeed) {
+  const std::vector<Obstacle> none;
+  FootstepInput input = WalkingInput(&none);
+  input.turn_rates.fill(0.0);
+  for (int k = 0; k < 3; ++k) input.turn_rates[k] = 0.5;
+  Lmpc lmpc;
+  const FootstepPlan& plan = lmpc.Solve(input);
+  ASSERT_TRUE(IsUsable(plan.status));
+  const double limit = 0.8 - 3.6 / kPi * 0.5;
+  for (int k = 1; k <= plan.horizon; ++k) {
+    const double forward = ToLocal(plan.predicted[k].velocity, plan.predicted_heading[k - 1]).x();
+    EXPECT_LE(forward, limit + 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace carrot
