@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <vector>
 
 #include "carrot/core/angles.h"
@@ -78,7 +79,7 @@ TEST(CircleTest, InsidePointIsNegativeWithOutwardNormal) {
 TEST(CircleTest, HullQueryEqualsQueryAndBoundsAreTight) {
   const Obstacle circle = MakeCircle({-1.0, 3.0}, 0.7);
   EXPECT_TRUE(circle.is_convex());
-  for (const Eigen::Vector2d p : {Eigen::Vector2d(2.0, 1.0), Eigen::Vector2d(-1.2, 3.1)}) {
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(2.0, 1.0), Eigen::Vector2d(-1.2, 3.1)}) {
     const BoundaryPoint a = circle.Query(p), b = circle.HullQuery(p);
     EXPECT_DOUBLE_EQ(a.signed_distance, b.signed_distance);
     EXPECT_VEC_NEAR(a.closest, b.closest, 0.0);
@@ -217,7 +218,9 @@ TEST(EllipseTest, ClosestPointMatchesBruteForceOnRandomPoints) {
       EXPECT_NEAR((q - p).norm(), reference.distance, 1e-6) << "a=" << a << " b=" << b << " p=" << p.transpose();
       const bool outside = (p.x() / a) * (p.x() / a) + (p.y() / b) * (p.y() / b) > 1.0;
       // Outside a convex shape the closest point is unique: compare it too.
-      if (outside) EXPECT_LT((q - reference.closest).norm(), 1e-6) << "a=" << a << " b=" << b << " p=" << p.transpose();
+      if (outside) {
+        EXPECT_LT((q - reference.closest).norm(), 1e-6) << "a=" << a << " b=" << b << " p=" << p.transpose();
+      }
       // Obstacle::Query agrees, with the sign telling inside from outside.
       const Obstacle ellipse = MakeEllipse({0.0, 0.0}, radii, 0.0);
       EXPECT_NEAR(ellipse.SignedDistance(p), outside ? reference.distance : -reference.distance, 1e-6);
@@ -326,9 +329,9 @@ bool SameVertexSet(const std::vector<Eigen::Vector2d>& actual, const std::vector
 }
 
 std::string Describe(const std::vector<Eigen::Vector2d>& vertices) {
-  std::string text;
-  for (const auto& v : vertices) text += "(" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ") ";
-  return text;
+  std::ostringstream text;
+  for (const auto& v : vertices) text << "(" << v.x() << ", " << v.y() << ") ";
+  return text.str();
 }
 
 TEST(PolygonTest, NonConvexLShapeHullAndQueries) {

@@ -128,10 +128,14 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
     Eigen::VectorXd ipopt_z, lmpc_z;
     std::vector<double> ipopt_ms, alglib_ms;
     bool have_ipopt = false;
+    // Spread the IPOPT subset evenly over the recorded sequence (every stride-th qualifying solve).
+    const int qualifying = static_cast<int>(std::count_if(in_range.begin(), in_range.end(),
+                                                          [&](int n) { return n >= options.required_obstacles; }));
+    const int stride = std::max(1, qualifying / std::max(1, options.ipopt_samples));
+    int seen = 0;
     for (size_t i = 0; i < inputs.size(); ++i) {
       const FootstepPlan& solved = lmpc.Solve(inputs[i]);  // keeps the LMPC's warm start realistic
-      if (in_range[i] < options.required_obstacles || static_cast<int>(ipopt_ms.size()) >= options.ipopt_samples)
-        continue;
+      if (in_range[i] < options.required_obstacles || (seen++ % stride) != 0) continue;
       alglib_ms.push_back(solved.solve_time_us / 1000.0);
       const auto t0 = Clock::now();
       builder.BuildProblem(inputs[i], &problem, &plan);

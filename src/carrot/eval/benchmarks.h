@@ -17,7 +17,7 @@ TimingStats ComputeTimingStats(std::vector<double> values);
 
 struct BenchOptions {
   int scenarios = 25;               // unseen scenarios to record from
-  int ipopt_samples = 2000;         // QPs re-solved by IPOPT (it is slow)
+  int ipopt_samples = 1500;         // QPs re-solved by IPOPT (it is slow), spread over the run
   int repeats = 3;                  // replays of the recorded LMPC sequence
   int required_obstacles = 8;       // the headline figure uses solves with this many obstacles in range
 };
