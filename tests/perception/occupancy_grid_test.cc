@@ -263,9 +263,10 @@ TEST(OccupancyGridTest, NearestObstacleDistanceIsTheNearestVisibleOne) {
 TEST(OccupancyGridTest, CircleExactOverlapForRandomPoses) {
   DeterministicRng rng(2024);
   for (int trial = 0; trial < 100; ++trial) {
-    const Eigen::Vector2d position(rng.Uniform(0.0, 10.0), rng.Uniform(0.0, 10.0));
+    // Braced lists evaluate left to right (arguments of a call would not, on every compiler).
+    const Eigen::Vector2d position{rng.Uniform(0.0, 10.0), rng.Uniform(0.0, 10.0)};
     const double heading = rng.Uniform(-kPi, kPi);
-    const Eigen::Vector2d robot_centre(rng.Uniform(-2.5, 5.5), rng.Uniform(-4.0, 4.0));
+    const Eigen::Vector2d robot_centre{rng.Uniform(-2.5, 5.5), rng.Uniform(-4.0, 4.0)};
     const double radius = rng.Uniform(0.05, 1.2);
     const LocalMap map = Compute({CircleAt(ToWorld(robot_centre, position, heading), radius)}, position, heading);
     int expected = 0;

@@ -163,14 +163,14 @@ TEST(GeneratorTest, GoldenFirstObstaclesOfTheEmbeddedSuites) {
   ASSERT_EQ(unseen0.obstacles.size(), 8u);
   const Obstacle& first = unseen0.obstacles[0];
   ASSERT_EQ(first.type(), ShapeType::kPolygon);
-  const std::vector<Eigen::Vector2d> expected_vertices = {{7.127, 2.394}, {6.868, 2.597}, {6.254, 1.97},
-                                                          {6.411, 1.496}, {6.577, 1.551}, {6.724, 1.38}};
+  const std::vector<Eigen::Vector2d> expected_vertices = {{2.347, 7.174}, {2.088, 7.377}, {1.474, 6.75},
+                                                          {1.631, 6.276}, {1.797, 6.331}, {1.944, 6.16}};
   EXPECT_EQ(first.polygon().vertices, expected_vertices);
   ASSERT_EQ(unseen0.obstacles[1].type(), ShapeType::kCircle);
-  EXPECT_EQ(unseen0.obstacles[1].circle().center, Eigen::Vector2d(5.414, 1.938));
+  EXPECT_EQ(unseen0.obstacles[1].circle().center, Eigen::Vector2d(1.938, 5.414));
   EXPECT_EQ(unseen0.obstacles[1].circle().radius, 0.54);
   ASSERT_EQ(unseen0.obstacles[7].type(), ShapeType::kEllipse);
-  EXPECT_EQ(unseen0.obstacles[7].ellipse().center, Eigen::Vector2d(8.693, 6.644));
+  EXPECT_EQ(unseen0.obstacles[7].ellipse().center, Eigen::Vector2d(6.644, 8.693));
   EXPECT_EQ(unseen0.obstacles[7].ellipse().radii, Eigen::Vector2d(0.593, 0.337));
   EXPECT_EQ(unseen0.obstacles[7].ellipse().angle, -0.973);
 
@@ -180,7 +180,7 @@ TEST(GeneratorTest, GoldenFirstObstaclesOfTheEmbeddedSuites) {
   EXPECT_EQ(train10.goal, Eigen::Vector2d(8.317, 2.788));
   ASSERT_EQ(train10.obstacles.size(), 1u);
   ASSERT_EQ(train10.obstacles[0].type(), ShapeType::kEllipse);
-  EXPECT_EQ(train10.obstacles[0].ellipse().center, Eigen::Vector2d(4.761, 8.179));
+  EXPECT_EQ(train10.obstacles[0].ellipse().center, Eigen::Vector2d(8.179, 4.761));
   EXPECT_EQ(train10.obstacles[0].ellipse().radii, Eigen::Vector2d(0.636, 0.488));
   EXPECT_EQ(train10.obstacles[0].ellipse().angle, 0.303);
 }

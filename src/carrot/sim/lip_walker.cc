@@ -57,8 +57,9 @@ bool LipWalker::Touchdown(const Eigen::Vector2d& foot, double turn_rate) {
   state_.time_in_step = 0.0;
   ++state_.steps;
   if (disturbances_.velocity_noise > 0.0) {
-    state_.com.velocity += Eigen::Vector2d(rng_.Normal(0.0, disturbances_.velocity_noise),
-                                           rng_.Normal(0.0, disturbances_.velocity_noise));
+    const double noise_x = rng_.Normal(0.0, disturbances_.velocity_noise);  // x first, then y
+    const double noise_y = rng_.Normal(0.0, disturbances_.velocity_noise);
+    state_.com.velocity += Eigen::Vector2d(noise_x, noise_y);
   }
   SchedulePush();
   return true;

@@ -39,8 +39,10 @@ uint64_t MixSeed(uint64_t seed, uint64_t index) {
 }
 
 Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params) {
-  const Eigen::Vector2d center(Round3(rng.Uniform(params.center_min, params.center_max)),
-                               Round3(rng.Uniform(params.center_min, params.center_max)));
+  // One statement per draw: the order of evaluation of function arguments is unspecified.
+  const double center_x = Round3(rng.Uniform(params.center_min, params.center_max));
+  const double center_y = Round3(rng.Uniform(params.center_min, params.center_max));
+  const Eigen::Vector2d center(center_x, center_y);
   switch (rng.UniformInt(0, 2)) {
     case 0: {
       Circle circle{center, Round3(rng.Uniform(params.circle_radius_min, params.circle_radius_max))};
@@ -49,8 +51,9 @@ Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params) {
     case 1: {
       Ellipse ellipse;
       ellipse.center = center;
-      ellipse.radii = {Round3(rng.Uniform(params.ellipse_major_min, params.ellipse_major_max)),
-                       Round3(rng.Uniform(params.ellipse_minor_min, params.ellipse_minor_max))};
+      const double major = Round3(rng.Uniform(params.ellipse_major_min, params.ellipse_major_max));
+      const double minor = Round3(rng.Uniform(params.ellipse_minor_min, params.ellipse_minor_max));
+      ellipse.radii = {major, minor};
       ellipse.angle = Round3(rng.Uniform(-kPi / 2, kPi / 2));
       return Obstacle::MakeEllipse(ellipse).value();
     }
@@ -87,8 +90,9 @@ Scenario GenerateScenario(const std::string& name, int obstacle_count, const std
       scenario.goal = *goal;
     } else {
       do {
-        scenario.goal = {Round3(rng.Uniform(params.area_min, params.area_max)),
-                         Round3(rng.Uniform(params.area_min, params.area_max))};
+        const double goal_x = Round3(rng.Uniform(params.area_min, params.area_max));
+        const double goal_y = Round3(rng.Uniform(params.area_min, params.area_max));
+        scenario.goal = {goal_x, goal_y};
       } while ((scenario.goal - scenario.start).norm() < params.goal_min_distance);
     }
     bool placed_all = true;

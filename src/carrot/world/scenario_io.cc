@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -137,6 +138,20 @@ std::string Num(double value) {
   return text;
 }
 
+// A YAML scalar for a name: plain when safe, else double-quoted with escapes.
+std::string NameText(const std::string& name) {
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '-' || c == '_' || c == '.';
+  }) && !std::isdigit(static_cast<unsigned char>(name.front())) && name.front() != '-' && name.front() != '.';
+  if (plain) return name;
+  std::string quoted = "\"";
+  for (char c : name) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 std::string PairText(const Eigen::Vector2d& v) { return "[" + Num(v.x()) + ", " + Num(v.y()) + "]"; }
 
 }  // namespace
@@ -199,7 +214,7 @@ StatusOr<std::vector<Scenario>> LoadSuite(const std::string& name_or_path) {
 }
 
 std::string ScenarioToYaml(const Scenario& scenario) {
-  std::string out = "name: " + scenario.name + "\n";
+  std::string out = "name: " + NameText(scenario.name) + "\n";
   out += "start: {x: " + Num(scenario.start.x()) + ", y: " + Num(scenario.start.y());
   if (scenario.start_heading) out += ", heading: " + Num(*scenario.start_heading);
   out += "}\n";
