@@ -14,6 +14,8 @@ add_library(carrot_world STATIC
   carrot/world/scenario_io.cc
   carrot/world/generator.cc)
 target_link_libraries(carrot_world PUBLIC carrot_core PRIVATE yaml-cpp)
+# GCC 12 reports false positives inside std::variant moves and Boost.Geometry here.
+target_compile_options(carrot_world PRIVATE -Wno-maybe-uninitialized -Wno-restrict)
 
 add_library(carrot_perception STATIC
   carrot/perception/occupancy_grid.cc)
