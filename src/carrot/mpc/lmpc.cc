@@ -50,6 +50,7 @@ Lmpc::Lmpc(const LmpcParams& params, const LipParams& lip) : params_(params), li
   }
   solver_ = MakeAlglibQpSolver(params_.solver);
   problem_.Resize(variables(), 4 * params_.horizon + 16 * params_.horizon);
+  in_range_.reserve(64);
   Reset();
 }
 
@@ -84,15 +85,17 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
   heading[0] = heading0;
   for (int k = 0; k < steps; ++k) heading[k + 1] = heading[k] + lip_.step_duration() * input.turn_rates[k];
 
-  // Count obstacles in range to size the problem.
-  int in_range = 0;
+  // Obstacles in range and their hull boundary points (queried once: ellipses need a root search).
+  in_range_.clear();
   if (input.obstacles) {
     for (const auto& obstacle : *input.obstacles) {
       if ((obstacle.bounding_center() - input.com.position).norm() - obstacle.bounding_radius() > params_.obstacle_range)
         continue;
-      if (obstacle.HullQuery(input.com.position).signed_distance <= params_.obstacle_range) ++in_range;
+      const BoundaryPoint boundary = obstacle.HullQuery(input.com.position);
+      if (boundary.signed_distance <= params_.obstacle_range) in_range_.push_back(boundary);
     }
   }
+  const int in_range = static_cast<int>(in_range_.size());
   const int rows = 4 * steps + in_range * steps;
   problem->Resize(n, std::max<int>(rows, static_cast<int>(problem->constraints.rows())));
   problem->rows = rows;
@@ -157,13 +160,9 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
 
   // Linear discrete CBF per obstacle in range: h(p_{k+1}) + (gamma - 1) h(p_k) + slack >= 0.
   int obstacles_used = 0;
-  if (input.obstacles) {
+  {
     const double clearance = params_.robot_radius + params_.cbf_margin;
-    for (const auto& obstacle : *input.obstacles) {
-      if ((obstacle.bounding_center() - input.com.position).norm() - obstacle.bounding_radius() > params_.obstacle_range)
-        continue;
-      const BoundaryPoint boundary = obstacle.HullQuery(input.com.position);
-      if (boundary.signed_distance > params_.obstacle_range) continue;
+    for (const BoundaryPoint& boundary : in_range_) {
       ++obstacles_used;
       const Eigen::Vector2d& normal = boundary.normal;
       auto h_free = [&](int k) { return normal.dot(free_position[k] - boundary.closest) - clearance; };

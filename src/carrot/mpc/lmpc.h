@@ -58,6 +58,7 @@ class Lmpc final : public FootstepController {
   // Free response of x_0 after k steps: p_k = pp p0 + pv v0 (+ pf f-terms), per axis.
   std::array<Eigen::Matrix2d, kMaxHorizon + 1> free_response_;
 
+  mutable std::vector<BoundaryPoint> in_range_;  // scratch of BuildProblem, reused across calls
   std::unique_ptr<QpSolver> solver_;
   QpProblem problem_;
   Eigen::VectorXd solution_;
