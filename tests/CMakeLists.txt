@@ -8,7 +8,6 @@ function(carrot_test name)
 endfunction()
 
 carrot_test(world_test world/geometry_test.cc world/scenario_io_test.cc world/generator_test.cc)
-target_compile_definitions(world_test PRIVATE CARROT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 carrot_test(perception_test perception/occupancy_grid_test.cc)
 carrot_test(lip_test lip/lip_model_test.cc)
 carrot_test(mpc_test mpc/lmpc_test.cc)
