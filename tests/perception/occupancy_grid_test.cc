@@ -26,6 +26,13 @@ CellBox BoxOf(int row, int col) {
   return {4.5 - (row + 1) * kCell, 4.5 - row * kCell, 3.0 - (col + 1) * kCell, 3.0 - col * kCell};
 }
 
+// Exact gap between a robot-frame circle and cell (row, col): < 0 when they overlap.
+double CircleCellGap(const Eigen::Vector2d& center, double radius, int row, int col) {
+  const CellBox box = BoxOf(row, col);
+  const Eigen::Vector2d nearest(std::clamp(center.x(), box.x_min, box.x_max), std::clamp(center.y(), box.y_min, box.y_max));
+  return (nearest - center).norm() - radius;
+}
+
 Eigen::Vector2d ToWorld(const Eigen::Vector2d& robot_point, const Eigen::Vector2d& position, double heading) {
   return position + Rotate(robot_point, heading);
 }
@@ -150,10 +157,7 @@ TEST(OccupancyGridTest, SmallCircleAheadLeftForSeveralHeadings) {
     int expected = 0;
     for (int row = 0; row < N; ++row) {
       for (int col = 0; col < N; ++col) {
-        const CellBox box = BoxOf(row, col);
-        const Eigen::Vector2d nearest(std::clamp(robot_centre.x(), box.x_min, box.x_max),
-                                      std::clamp(robot_centre.y(), box.y_min, box.y_max));
-        const double gap = (nearest - robot_centre).norm() - kRadius;
+        const double gap = CircleCellGap(robot_centre, kRadius, row, col);
         if (std::abs(gap) < 1e-9) continue;  // tangent within rounding: either answer is right
         const bool overlaps = gap < 0.0;
         expected += overlaps;
@@ -272,10 +276,7 @@ TEST(OccupancyGridTest, CircleExactOverlapForRandomPoses) {
     int expected = 0;
     for (int row = 0; row < N; ++row) {
       for (int col = 0; col < N; ++col) {
-        const CellBox box = BoxOf(row, col);
-        const Eigen::Vector2d nearest(std::clamp(robot_centre.x(), box.x_min, box.x_max),
-                                      std::clamp(robot_centre.y(), box.y_min, box.y_max));
-        const double gap = (nearest - robot_centre).norm() - radius;
+        const double gap = CircleCellGap(robot_centre, radius, row, col);
         if (std::abs(gap) < 1e-9) continue;
         expected += gap < 0.0;
         if (map.grid.at(row, col) != (gap < 0.0 ? 1 : 0)) {

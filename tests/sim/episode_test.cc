@@ -51,13 +51,19 @@ double ContinuousClearance(const Scenario& scenario, const EpisodeResult& result
   return clearance;
 }
 
-TEST(Episode, ObstacleFreeWalkReachesTheGoal) {
-  const Scenario scenario = EmptyScenario({6.0, 0.0});
+// One goal-direct LMPC episode on the undisturbed LIP walker.
+EpisodeResult RunGoalDirect(const Scenario& scenario, uint64_t seed, bool record_trace) {
   GoalDirectPlanner planner;
   Lmpc lmpc;
   LipWalker walker;
-  EpisodeRunner runner;
-  const EpisodeResult result = runner.Run(scenario, planner, lmpc, walker, 1);
+  EpisodeParams params;
+  params.record_trace = record_trace;
+  return EpisodeRunner(params).Run(scenario, planner, lmpc, walker, seed);
+}
+
+TEST(Episode, ObstacleFreeWalkReachesTheGoal) {
+  const Scenario scenario = EmptyScenario({6.0, 0.0});
+  const EpisodeResult result = RunGoalDirect(scenario, 1, /*record_trace=*/false);
   EXPECT_EQ(result.outcome, Outcome::kSuccess);
   // 5.7 m at no more than 0.8 m/s takes at least 7.1 s; a sane gait needs well under 30 s.
   EXPECT_GT(result.time_s, 5.7 / 0.8);
@@ -73,13 +79,7 @@ TEST(Episode, WallOfObstaclesStopsOrDetoursWithoutCollision) {
   scenario.name = "wall";
   for (double y = -3.0; y <= 3.0; y += 0.75)
     scenario.obstacles.push_back(Obstacle::MakeCircle({{4.0, y}, 0.45}).value());
-  GoalDirectPlanner planner;
-  Lmpc lmpc;
-  LipWalker walker;
-  EpisodeParams params;
-  params.record_trace = true;
-  EpisodeRunner runner(params);
-  const EpisodeResult result = runner.Run(scenario, planner, lmpc, walker, 1);
+  const EpisodeResult result = RunGoalDirect(scenario, 1, /*record_trace=*/true);
   EXPECT_NE(result.outcome, Outcome::kCollision);
   EXPECT_TRUE(result.outcome == Outcome::kTimeout || result.outcome == Outcome::kSuccess);
   EXPECT_GE(ContinuousClearance(scenario, result), 0.25);
@@ -157,13 +157,7 @@ TEST(Episode, SameSeedSameEpisodeAndDisturbancesOffByDefault) {
 
 TEST(Episode, TrajectoryFileHasTheDocumentedFields) {
   const Scenario scenario = EmbeddedSuite("train")->at(12);
-  GoalDirectPlanner planner;
-  Lmpc lmpc;
-  LipWalker walker;
-  EpisodeParams params;
-  params.record_trace = true;
-  EpisodeRunner runner(params);
-  const EpisodeResult result = runner.Run(scenario, planner, lmpc, walker, 1);
+  const EpisodeResult result = RunGoalDirect(scenario, 1, /*record_trace=*/true);
   const auto folder = std::filesystem::path(testing::TempDir()) / "carrot_trace_test";
   ASSERT_TRUE(WriteEpisodeTrace(result, scenario, folder).ok());
   std::ifstream in(folder / (scenario.name + "-trial0.json"));

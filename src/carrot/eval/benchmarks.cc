@@ -54,13 +54,6 @@ nlohmann::json StatsJson(const TimingStats& s) {
           {"p99", s.p99},         {"min", s.min},   {"max", s.max}};
 }
 
-int ObstaclesInRange(const FootstepInput& input, double range) {
-  int count = 0;
-  for (const auto& obstacle : *input.obstacles)
-    if (obstacle.HullQuery(input.com.position).signed_distance <= range) ++count;
-  return count;
-}
-
 }  // namespace
 
 TimingStats ComputeTimingStats(std::vector<double> values) {
@@ -104,14 +97,14 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
 
   // LMPC: replay the recorded sequence (warm starts as in the loop), time every solve.
   std::vector<double> all_ms, full_ms;
-  std::vector<int> in_range(inputs.size());
-  for (size_t i = 0; i < inputs.size(); ++i) in_range[i] = ObstaclesInRange(inputs[i], params.obstacle_range);
+  std::vector<int> in_range(inputs.size());  // obstacles the LMPC put a CBF on, per input
   for (int repeat = 0; repeat < options.repeats; ++repeat) {
     Lmpc lmpc(params);
     for (size_t i = 0; i < inputs.size(); ++i) {
-      const double us = lmpc.Solve(inputs[i]).solve_time_us;
-      all_ms.push_back(us / 1000.0);
-      if (in_range[i] >= options.required_obstacles) full_ms.push_back(us / 1000.0);
+      const FootstepPlan& plan = lmpc.Solve(inputs[i]);
+      in_range[i] = plan.obstacle_constraints;
+      all_ms.push_back(plan.solve_time_us / 1000.0);
+      if (in_range[i] >= options.required_obstacles) full_ms.push_back(plan.solve_time_us / 1000.0);
     }
   }
   report.lmpc_ms = ComputeTimingStats(full_ms);

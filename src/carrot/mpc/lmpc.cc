@@ -62,6 +62,12 @@ void Lmpc::Reset() {
   plan_ = FootstepPlan();
 }
 
+double Lmpc::ForwardVelocityLimit(double turn_rate) const {
+  // Maneuverability: v_x <= v_x,max - (alpha / pi) |omega|, never above v_x,max.
+  return std::min(params_.forward_velocity_max,
+                  params_.forward_velocity_max - params_.maneuver_alpha / kPi * std::abs(turn_rate));
+}
+
 void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan) const {
   const int steps = params_.horizon;
   const int n = variables();
@@ -129,13 +135,11 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
     const double th = heading[k];
     const Eigen::Vector2d forward(std::cos(th), std::sin(th));
     const Eigen::Vector2d lateral(-std::sin(th), std::cos(th));
-    const double turn = std::abs(input.turn_rates[k]);
 
     // Walking velocity and maneuverability on v_{k+1}, heading frame of step k.
     AddGainRow(velocity_gain_[k + 1], steps, forward, 1.0, problem->constraints.row(row));
     double offset = forward.dot(free_velocity[k + 1]);
-    const double forward_max =
-        std::min(params_.forward_velocity_max, params_.forward_velocity_max - params_.maneuver_alpha / kPi * turn);
+    const double forward_max = ForwardVelocityLimit(input.turn_rates[k]);
     problem->lower(row) = params_.forward_velocity_min - offset;
     problem->upper(row) = forward_max - offset;
     ++row;
@@ -200,8 +204,7 @@ void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan
     } else {
       const double th = plan.predicted_heading[k];
       const Eigen::Vector2d forward(std::cos(th), std::sin(th)), lateral(-std::sin(th), std::cos(th));
-      const double forward_max = std::min(params_.forward_velocity_max,
-                                          params_.forward_velocity_max - params_.maneuver_alpha / kPi * std::abs(input.turn_rates[k]));
+      const double forward_max = ForwardVelocityLimit(input.turn_rates[k]);
       const double forward_target = std::clamp(forward.dot(state.velocity), params_.forward_velocity_min, forward_max);
       const double lateral_target =
           stance_sign * std::clamp(std::abs(lateral.dot(state.velocity)), params_.lateral_velocity_min,
@@ -249,20 +252,22 @@ const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
   // Warm start (BLEIC is fast from a feasible point and slow from an infeasible one):
   // within a step, the previous answer; at a new step, the previous answer shifted by one
   // footstep with a kinematically consistent last footstep; else a feasible-by-construction rollout.
-  if (has_solution_ && input.stance != last_stance_) {
-    for (int k = 0; k + 1 < params_.horizon; ++k) solution_.segment<2>(2 * k) = solution_.segment<2>(2 * k + 2);
-    RolloutWarmStart(input, plan, params_.horizon - 1, &solution_);
-  } else if (!has_solution_) {
+  if (!has_solution_) {
     RolloutWarmStart(input, plan, 0, &solution_);
-  }
-  if (problem_.MaxViolation(solution_) > params_.feasibility_tolerance) {
-    Eigen::VectorXd rollout = solution_;
-    RolloutWarmStart(input, plan, 0, &rollout);
-    if (problem_.MaxViolation(rollout) < problem_.MaxViolation(solution_)) solution_ = rollout;
+  } else {
+    if (input.stance != last_stance_) {
+      for (int k = 0; k + 1 < params_.horizon; ++k) solution_.segment<2>(2 * k) = solution_.segment<2>(2 * k + 2);
+      RolloutWarmStart(input, plan, params_.horizon - 1, &solution_);
+    }
+    const double violation = problem_.MaxViolation(solution_);
+    if (violation > params_.feasibility_tolerance) {
+      rollout_ = solution_;
+      RolloutWarmStart(input, plan, 0, &rollout_);
+      if (problem_.MaxViolation(rollout_) < violation) solution_.swap(rollout_);
+    }
   }
   last_stance_ = input.stance;
-  const bool warm = true;
-  const QpResult result = solver_->Solve(problem_, warm, &solution_);
+  const QpResult result = solver_->Solve(problem_, /*warm_start=*/true, &solution_);
   Evaluate(input, solution_, &plan);
   plan.iterations = result.iterations;
   if (result.status == QpStatus::kInfeasible || plan.max_violation > params_.feasibility_tolerance * 100.0) {

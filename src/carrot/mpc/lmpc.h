@@ -47,6 +47,8 @@ class Lmpc final : public FootstepController {
   int variables() const { return 2 * params_.horizon + 1; }
 
  private:
+  // Upper bound of the heading-frame forward velocity at a step end while turning at `turn_rate`.
+  double ForwardVelocityLimit(double turn_rate) const;
   // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc).
   void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, Eigen::VectorXd* z) const;
 
@@ -62,6 +64,7 @@ class Lmpc final : public FootstepController {
   std::unique_ptr<QpSolver> solver_;
   QpProblem problem_;
   Eigen::VectorXd solution_;
+  Eigen::VectorXd rollout_;  // scratch for the alternative warm start
   bool has_solution_ = false;
   Stance last_stance_ = Stance::kLeft;
   FootstepPlan plan_;
