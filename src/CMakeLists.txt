@@ -39,12 +39,13 @@ target_link_libraries(carrot_rl_reward PUBLIC carrot_world)
 
 add_library(carrot_sim STATIC
   carrot/sim/lip_walker.cc
+  carrot/planners/subgoal_planner.cc  # the subgoal interface the env steps with
+  carrot/sim/navigation_env.cc
   carrot/sim/episode.cc
   carrot/sim/trajectory_io.cc)
 target_link_libraries(carrot_sim PUBLIC carrot_mpc carrot_perception carrot_rl_reward PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(carrot_planners STATIC
-  carrot/planners/subgoal_planner.cc
   carrot/planners/goal_direct.cc
   carrot/planners/registry.cc)
 target_link_libraries(carrot_planners PUBLIC carrot_sim)

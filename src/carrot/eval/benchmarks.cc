@@ -83,7 +83,12 @@ std::vector<FootstepInput> RecordLmpcInputs(const std::vector<Scenario>& scenari
   GoalDirectPlanner planner;
   LipWalker walker;
   EpisodeRunner runner;
-  for (size_t i = 0; i < scenarios.size(); ++i) runner.Run(scenarios[i], planner, controller, walker, MixSeed(7, i));
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    const size_t first = inputs.size();
+    runner.Run(scenarios[i], planner, controller, walker, MixSeed(7, i));
+    // The env solved against its own copy of the scenario: point the inputs at the caller's.
+    for (size_t j = first; j < inputs.size(); ++j) inputs[j].obstacles = &scenarios[i].obstacles;
+  }
   return inputs;
 }
 

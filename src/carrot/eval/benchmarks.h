@@ -36,7 +36,8 @@ struct BenchReport {
   std::string machine;
 };
 
-// Records LMPC inputs from goal-direct episodes (one per scenario).
+// Records LMPC inputs from goal-direct episodes (one per scenario); their obstacle pointers
+// point into `scenarios`, which must outlive them.
 std::vector<FootstepInput> RecordLmpcInputs(const std::vector<Scenario>& scenarios);
 
 BenchReport RunBenchmarks(const BenchOptions& options);

@@ -1,0 +1,222 @@
+#include "carrot/sim/navigation_env.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "carrot/core/angles.h"
+
+namespace carrot {
+namespace {
+
+constexpr double kExactClearanceBelow = 1.0;  // m: clearances above this are only bounded
+
+// Network-input scales (docs/mdp.md).
+constexpr double kPositionScale = 10.0;   // m: the obstacle area is 10 x 10 m
+constexpr double kVelocityScale = 1.0;    // m/s: walking speeds stay below 1 m/s
+constexpr double kGoalDistanceScale = 15.0;  // m: the area's diagonal is 14.1 m
+
+}  // namespace
+
+const std::array<const char*, kScalarCount>& ScalarNames() {
+  static const std::array<const char*, kScalarCount> names = {
+      "p_x", "p_y", "v_x", "v_y", "theta", "i_l", "d_g", "dtheta_g", "d_o", "G_x", "G_y"};
+  return names;
+}
+
+std::array<float, kScalarCount> NormalisedScalars(const Observation& observation) {
+  const auto& s = observation.scalars;
+  const OccupancyGridParams grid;
+  std::array<float, kScalarCount> out{};
+  out[kPositionX] = static_cast<float>(s[kPositionX] / kPositionScale);
+  out[kPositionY] = static_cast<float>(s[kPositionY] / kPositionScale);
+  out[kVelocityX] = static_cast<float>(s[kVelocityX] / kVelocityScale);
+  out[kVelocityY] = static_cast<float>(s[kVelocityY] / kVelocityScale);
+  out[kHeading] = static_cast<float>(s[kHeading] / kPi);
+  out[kStanceFoot] = static_cast<float>(s[kStanceFoot]);
+  out[kGoalDistance] = static_cast<float>(s[kGoalDistance] / kGoalDistanceScale);
+  out[kGoalBearing] = static_cast<float>(s[kGoalBearing] / kPi);
+  out[kObstacleDistance] = static_cast<float>(s[kObstacleDistance] / grid.obstacle_distance_cap);
+  out[kGoalX] = static_cast<float>(s[kGoalX] / kPositionScale);
+  out[kGoalY] = static_cast<float>(s[kGoalY] / kPositionScale);
+  return out;
+}
+
+NavigationEnv::NavigationEnv(FootstepController& controller, Walker& walker, const EpisodeParams& episode,
+                             const RewardParams& reward, const OccupancyGridParams& grid,
+                             const SubgoalParams& subgoal)
+    : controller_(controller), walker_(walker), episode_(episode), reward_(reward), grid_(grid), subgoal_(subgoal) {
+  reward_.max_steps = episode_.max_steps;
+  periods_ = std::max(1, static_cast<int>(std::lround(subgoal_.step_duration * episode_.mpc_rate_hz)));
+  substep_ = subgoal_.step_duration / periods_ / std::max(1, episode_.collision_substeps);
+}
+
+const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed) {
+  scenario_ = scenario;
+  walker_.Reset(RestingState(scenario_.start, scenario_.InitialHeading()), seed);
+  controller_.Reset();
+  result_ = EpisodeResult{};
+  result_.scenario = scenario_.name;
+  result_.seed = seed;
+  result_.min_clearance = std::numeric_limits<double>::infinity();
+  last_ = StepResult{};
+  previous_action_ = SubgoalAction{};
+  first_step_ = true;
+  solve_us_sum_ = 0.0;
+  Observe();
+  return observation_;
+}
+
+void NavigationEnv::Observe() {
+  const WalkerState& state = walker_.state();
+  ComputeLocalMap(scenario_.obstacles, state.com.position, state.heading, grid_, &local_map_);
+  observation_.grid = local_map_.grid;
+  const Eigen::Vector2d to_goal = scenario_.goal - state.com.position;
+  auto& s = observation_.scalars;
+  s[kPositionX] = state.com.position.x();
+  s[kPositionY] = state.com.position.y();
+  s[kVelocityX] = state.com.velocity.x();
+  s[kVelocityY] = state.com.velocity.y();
+  s[kHeading] = WrapAngle(state.heading);
+  s[kStanceFoot] = state.stance == Stance::kLeft ? -1.0 : 1.0;
+  s[kGoalDistance] = to_goal.norm();
+  s[kGoalBearing] = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - state.heading);
+  s[kObstacleDistance] = local_map_.nearest_obstacle_distance;
+  s[kGoalX] = scenario_.goal.x();
+  s[kGoalY] = scenario_.goal.y();
+}
+
+PlannerObservation NavigationEnv::planner_observation() const {
+  return PlannerObservation{&scenario_, walker_.state(), &local_map_, result_.steps};
+}
+
+double NavigationEnv::Clearance(const Eigen::Vector2d& point, double exact_below) const {
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const auto& obstacle : scenario_.obstacles) {
+    const double bound = (obstacle.bounding_center() - point).norm() - obstacle.bounding_radius();
+    if (bound > exact_below || bound > clearance) {
+      clearance = std::min(clearance, std::max(bound, exact_below));
+      continue;
+    }
+    clearance = std::min(clearance, obstacle.SignedDistance(point));
+  }
+  return clearance;
+}
+
+const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
+  return Step(CommandFromAction(action, walker_.state(), subgoal_));
+}
+
+const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
+  if (done()) return last_;  // an ended episode stays ended until Reset
+  const int step = result_.steps;
+  const WalkerState start = walker_.state();
+
+  FootstepInput input;
+  input.target = command.target;
+  input.turn_rates = command.turn_rates;
+  input.obstacles = &scenario_.obstacles;
+
+  FootstepStatus last_status = FootstepStatus::kSolverFailure;
+  Eigen::Vector2d footstep = start.stance_foot;
+  double next_turn_rate = 0.0;
+  double step_clearance = std::numeric_limits<double>::infinity();
+  bool collided = false, reached = false;
+
+  for (int p = 0; p < periods_ && !collided && !reached; ++p) {
+    const WalkerState& now = walker_.state();
+    input.com = now.com;
+    input.heading = now.heading;
+    input.current_turn_rate = now.turn_rate;
+    input.stance = now.stance;
+    input.stance_foot = now.stance_foot;
+    input.time_in_step = now.time_in_step;
+    const FootstepPlan& plan = controller_.Solve(input);
+    last_status = plan.status;
+    ++result_.solves;
+    solve_us_sum_ += plan.solve_time_us;
+    result_.solve_us_max = std::max(result_.solve_us_max, plan.solve_time_us);
+    if (plan.status == FootstepStatus::kObstacleRelaxed) ++result_.solves_relaxed;
+    if (plan.status == FootstepStatus::kInfeasible) ++result_.solves_infeasible;
+    if (plan.status == FootstepStatus::kSolverFailure) ++result_.solves_failed;
+    if (IsUsable(plan.status)) {
+      footstep = plan.footsteps[0];
+      next_turn_rate = plan.turn_rates[0];
+    }
+    if (episode_.record_trace) {
+      result_.trace.solves.push_back({step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints});
+    }
+    for (int s = 0; s < episode_.collision_substeps; ++s) {
+      walker_.Advance(substep_);
+      const WalkerState& moved = walker_.state();
+      const double clearance = Clearance(moved.com.position, kExactClearanceBelow);
+      step_clearance = std::min(step_clearance, clearance);
+      if (episode_.record_trace) {
+        result_.trace.path.push_back({moved.time, moved.com.position, moved.com.velocity, moved.heading});
+      }
+      if (clearance < episode_.robot_radius) {
+        collided = true;
+        break;
+      }
+      if ((moved.com.position - scenario_.goal).norm() <= episode_.goal_tolerance) {
+        reached = true;
+        break;
+      }
+    }
+  }
+  result_.min_clearance = std::min(result_.min_clearance, step_clearance);
+
+  Outcome outcome = Outcome::kRunning;
+  if (collided) {
+    outcome = Outcome::kCollision;
+  } else if (reached) {
+    outcome = Outcome::kSuccess;
+  } else if (!IsUsable(last_status) || !walker_.Touchdown(footstep, next_turn_rate)) {
+    outcome = Outcome::kFall;  // at touchdown no footstep satisfies the kinematic constraints
+  } else if (step + 1 >= episode_.max_steps) {
+    outcome = Outcome::kTimeout;
+  }
+
+  const WalkerState& end = walker_.state();
+  RewardInput reward_input;
+  reward_input.previous_position = start.com.position;
+  reward_input.position = end.com.position;
+  reward_input.velocity = end.com.velocity;
+  reward_input.heading = end.heading;
+  reward_input.goal = scenario_.goal;
+  reward_input.action = command.action;
+  reward_input.previous_action = first_step_ ? command.action : previous_action_;
+  reward_input.outcome = outcome;
+  reward_input.steps = step + 1;
+  last_.reward = ComputeReward(reward_input, scenario_.obstacles, reward_);
+  last_.outcome = outcome;
+  last_.terminated = outcome == Outcome::kSuccess || outcome == Outcome::kCollision || outcome == Outcome::kFall;
+  last_.truncated = outcome == Outcome::kTimeout;
+  last_.clearance = step_clearance;
+  last_.footstep = footstep;
+  previous_action_ = command.action;
+  first_step_ = false;
+
+  if (episode_.record_trace) {
+    StepRecord record;
+    record.step = step;
+    record.time = start.time;
+    record.walker = start;
+    record.command = command;
+    record.footstep = footstep;
+    record.turn_rate = next_turn_rate;
+    record.reward = last_.reward;
+    record.clearance = step_clearance;
+    record.nearest_obstacle_distance = local_map_.nearest_obstacle_distance;
+    result_.trace.steps.push_back(record);
+  }
+  result_.reward += last_.reward.total;
+  result_.steps = step + 1;
+  result_.outcome = outcome;
+  result_.time_s = end.time;
+  result_.solve_us_mean = result_.solves ? solve_us_sum_ / result_.solves : 0.0;
+  Observe();
+  return last_;
+}
+
+}  // namespace carrot

@@ -1,0 +1,168 @@
+#pragma once
+// The navigation MDP (SPEC 8): one environment step is one walking step. At the step start the
+// env observes {O, p, v, theta, i_l, d_g, dtheta_g, d_o, G}; the high level commands a subgoal;
+// the footstep controller re-solves at 20 Hz during the step; the walker moves; the step ends
+// in a touchdown, a collision, success or a fall, and the reward of rl/reward.h is paid.
+//
+// Every planner drives the same env: a policy steps it with an action a = (d_c, phi_c); a
+// model-based planner with a full SubgoalCommand whose `action` field is what the reward sees.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "carrot/core/outcome.h"
+#include "carrot/mpc/footstep_controller.h"
+#include "carrot/perception/occupancy_grid.h"
+#include "carrot/planners/subgoal_planner.h"
+#include "carrot/rl/reward.h"
+#include "carrot/sim/walker.h"
+
+namespace carrot {
+
+struct EpisodeParams {
+  int max_steps = 150;            // T_max: 150 steps = 60 s (SPEC 7)
+  double goal_tolerance = 0.3;    // success when the CoM is this close to the goal, m
+  double robot_radius = 0.25;     // collision when the CoM path comes closer to an obstacle, m
+  double mpc_rate_hz = 20.0;      // re-solve rate during a step (>= 20 Hz, SPEC 5)
+  int collision_substeps = 5;     // CoM path samples per control period (every 0.01 s at 20 Hz)
+  bool record_trace = false;      // keep the full trajectory (for --out)
+};
+
+// The scalar part of the state, in this order (SI units, world frame).
+enum ScalarIndex : int {
+  kPositionX = 0,       // p_x, m
+  kPositionY,           // p_y, m
+  kVelocityX,           // v_x, m/s (world frame)
+  kVelocityY,           // v_y, m/s
+  kHeading,             // theta, rad in (-pi, pi]
+  kStanceFoot,          // i_l: -1 left stance, +1 right stance
+  kGoalDistance,        // d_g, m
+  kGoalBearing,         // dtheta_g = wrap(atan2(G - p) - theta), rad
+  kObstacleDistance,    // d_o, m (capped at 4.5 m)
+  kGoalX,               // G_x, m
+  kGoalY,               // G_y, m
+  kScalarCount
+};
+const std::array<const char*, kScalarCount>& ScalarNames();
+
+struct Observation {
+  OccupancyGrid grid;                          // layout: perception/occupancy_grid.h
+  std::array<double, kScalarCount> scalars{};  // raw values, see ScalarIndex
+};
+
+// Network inputs (documented in docs/mdp.md): positions and goal / 10 m, velocities / 1 m/s,
+// angles / pi, i_l as is, d_g / 15 m, d_o / 4.5 m. Grid cells stay 0/1.
+std::array<float, kScalarCount> NormalisedScalars(const Observation& observation);
+
+struct PathSample {
+  double time = 0.0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double heading = 0.0;
+};
+
+struct SolveRecord {
+  int step = 0;
+  double time = 0.0;       // episode time of the solve, s
+  double solve_us = 0.0;   // wall time, microseconds
+  FootstepStatus status = FootstepStatus::kOptimal;
+  int obstacle_constraints = 0;
+};
+
+struct StepRecord {
+  int step = 0;
+  double time = 0.0;                     // at the step start, s
+  WalkerState walker;                    // at the step start
+  SubgoalCommand command;                // what the planner chose
+  Eigen::Vector2d footstep = Eigen::Vector2d::Zero();  // where the swing foot landed
+  double turn_rate = 0.0;                // omega of the next step, rad/s
+  RewardTerms reward;
+  double clearance = 0.0;                // smallest CoM-obstacle distance during the step, m
+  double nearest_obstacle_distance = 0.0;  // d_o at the step start, m
+};
+
+struct EpisodeTrace {
+  std::vector<StepRecord> steps;
+  std::vector<PathSample> path;
+  std::vector<SolveRecord> solves;
+};
+
+// Running totals of an episode; complete once the env reports terminated or truncated.
+struct EpisodeResult {
+  std::string scenario;
+  std::string planner;
+  int trial = 0;
+  uint64_t seed = 0;
+  Outcome outcome = Outcome::kRunning;
+  int steps = 0;
+  double time_s = 0.0;
+  double reward = 0.0;
+  double min_clearance = 0.0;   // m (exact below 1 m)
+  int solves = 0;
+  int solves_relaxed = 0;       // an obstacle constraint used its slack
+  int solves_infeasible = 0;
+  int solves_failed = 0;
+  double solve_us_mean = 0.0;
+  double solve_us_max = 0.0;
+  EpisodeTrace trace;           // filled when EpisodeParams::record_trace
+};
+
+struct StepResult {
+  RewardTerms reward;            // reward.total is r of this transition
+  bool terminated = false;       // success, collision or fall: no bootstrapping past this step
+  bool truncated = false;        // time-out at T_max
+  Outcome outcome = Outcome::kRunning;
+  double clearance = 0.0;        // smallest CoM clearance during the step, m
+  Eigen::Vector2d footstep = Eigen::Vector2d::Zero();
+};
+
+class NavigationEnv {
+ public:
+  // The env borrows the controller and walker: they must outlive it.
+  NavigationEnv(FootstepController& controller, Walker& walker,
+                const EpisodeParams& episode = {}, const RewardParams& reward = {},
+                const OccupancyGridParams& grid = {}, const SubgoalParams& subgoal = {});
+
+  // Starts an episode (the scenario is copied). Returns the first observation.
+  const Observation& Reset(const Scenario& scenario, uint64_t seed);
+
+  // One walking step driven by a policy action (clipped to the action bounds).
+  const StepResult& Step(const SubgoalAction& action);
+  // One walking step driven by any planner's command; command.action is what the reward sees.
+  const StepResult& Step(const SubgoalCommand& command);
+
+  bool done() const { return result_.outcome != Outcome::kRunning; }
+  const Observation& observation() const { return observation_; }
+  // What a SubgoalPlanner sees now (points into this env: valid until the next Step or Reset).
+  PlannerObservation planner_observation() const;
+  const Scenario& scenario() const { return scenario_; }
+  const WalkerState& walker_state() const { return walker_.state(); }
+  const EpisodeResult& result() const { return result_; }
+  const EpisodeParams& params() const { return episode_; }
+  const SubgoalParams& subgoal_params() const { return subgoal_; }
+
+ private:
+  void Observe();
+  // Smallest CoM clearance to any obstacle, exact when below `exact_below`.
+  double Clearance(const Eigen::Vector2d& point, double exact_below) const;
+
+  FootstepController& controller_;
+  Walker& walker_;
+  EpisodeParams episode_;
+  RewardParams reward_;
+  OccupancyGridParams grid_;
+  SubgoalParams subgoal_;
+  int periods_ = 8;
+  double substep_ = 0.01;
+
+  Scenario scenario_;
+  LocalMap local_map_;
+  Observation observation_;
+  StepResult last_;
+  EpisodeResult result_;
+  SubgoalAction previous_action_;
+  bool first_step_ = true;
+  double solve_us_sum_ = 0.0;
+};
+
+}  // namespace carrot
