@@ -4,9 +4,10 @@ configure_file(carrot/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ca
 add_library(carrot_core STATIC
   carrot/core/status.cc
   carrot/core/angles.cc
-  carrot/core/atomic_file.cc)
+  carrot/core/atomic_file.cc
+  carrot/core/thread_pool.cc)
 target_include_directories(carrot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(carrot_core PUBLIC Eigen3::Eigen)
+target_link_libraries(carrot_core PUBLIC Eigen3::Eigen Threads::Threads)
 
 add_library(carrot_world STATIC
   carrot/world/geometry.cc
@@ -41,14 +42,18 @@ add_library(carrot_sim STATIC
   carrot/sim/lip_walker.cc
   carrot/planners/subgoal_planner.cc  # the subgoal interface the env steps with
   carrot/sim/navigation_env.cc
+  carrot/sim/env_batch.cc
   carrot/sim/episode.cc
   carrot/sim/trajectory_io.cc)
 target_link_libraries(carrot_sim PUBLIC carrot_mpc carrot_perception carrot_rl_reward PRIVATE nlohmann_json::nlohmann_json)
 
+# OMPL stays behind the expert: only rrt_expert.cc sees its headers.
 add_library(carrot_planners STATIC
   carrot/planners/goal_direct.cc
+  carrot/planners/rrt_expert.cc
   carrot/planners/registry.cc)
-target_link_libraries(carrot_planners PUBLIC carrot_sim)
+target_include_directories(carrot_planners PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(carrot_planners PUBLIC carrot_sim PRIVATE ${OMPL_LIBRARIES})
 
 add_library(carrot_eval STATIC
   carrot/eval/metrics.cc

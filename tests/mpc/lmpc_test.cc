@@ -12,7 +12,7 @@ namespace carrot {
 namespace {
 
 // Independent check of every constraint family of SPEC 5 on a plan, from the plan's footsteps
-// only (re-simulated with the closed form). Returns the largest violation of the hard constraints.
+// only (re-simulated with the closed form, turning at the plan's governed rates). Returns the largest violation of the hard constraints.
 double KinematicViolation(const FootstepInput& input, const FootstepPlan& plan, const LmpcParams& p) {
   const LipModel lip;
   const double remaining = lip.step_duration() - input.time_in_step;
@@ -26,11 +26,11 @@ double KinematicViolation(const FootstepInput& input, const FootstepPlan& plan, 
     worst = std::max({worst, std::abs(rel.x()) - p.reach, std::abs(rel.y()) - p.reach});
     const ComState next = lip.Evolve(state, f, lip.step_duration());
     const Eigen::Vector2d v = ToLocal(next.velocity, heading);
-    const double vmax = p.forward_velocity_max - p.maneuver_alpha / kPi * std::abs(input.turn_rates[k]);
+    const double vmax = p.forward_velocity_max - p.maneuver_alpha / kPi * std::abs(plan.turn_rates[k]);
     worst = std::max({worst, p.forward_velocity_min - v.x(), v.x() - std::min(vmax, p.forward_velocity_max)});
     worst = std::max({worst, p.lateral_velocity_min - sign * v.y(), sign * v.y() - p.lateral_velocity_max});
     state = next;
-    heading += lip.step_duration() * input.turn_rates[k];
+    heading += lip.step_duration() * plan.turn_rates[k];
   }
   return worst;
 }
@@ -190,6 +190,57 @@ TEST(Lmpc, TurningLimitsForwardSpeed) {
     const double forward = ToLocal(plan.predicted[k].velocity, plan.predicted_heading[k - 1]).x();
     EXPECT_LE(forward, limit + 1e-6);
   }
+}
+
+}  // namespace
+}  // namespace carrot
+
+namespace carrot {
+namespace {
+
+// Fast walking and the sharpest subgoal turn (phi_c = pi/4 over N T = 1.2 s: 0.65 rad/s).
+FootstepInput FastSharpTurn(const std::vector<Obstacle>* obstacles) {
+  FootstepInput input = WalkingInput(obstacles);
+  input.com.velocity = {0.62, input.com.velocity.y()};  // about 0.74 m/s at the step end
+  input.turn_rates.fill(0.0);
+  for (int k = 0; k < 3; ++k) input.turn_rates[k] = (kPi / 4) / 1.2;
+  return input;
+}
+
+TEST(Lmpc, WithoutTheGovernorASharpTurnAtSpeedHasNoFootstep) {
+  const std::vector<Obstacle> none;
+  LmpcParams params;
+  params.turn_governor = false;
+  Lmpc lmpc(params);
+  EXPECT_EQ(lmpc.Solve(FastSharpTurn(&none)).status, FootstepStatus::kInfeasible);
+}
+
+TEST(Lmpc, GovernorSlowsTheTurnToTheFastestFeasibleOne) {
+  const std::vector<Obstacle> none;
+  const FootstepInput input = FastSharpTurn(&none);
+  Lmpc lmpc;
+  const FootstepPlan& plan = lmpc.Solve(input);
+  ASSERT_EQ(plan.status, FootstepStatus::kOptimal);
+  EXPECT_LE(KinematicViolation(input, plan, lmpc.params()), 1e-5);
+  // The first turn is slowed (it would be infeasible as commanded) but keeps the commanded sign,
+  // and later steps, once the robot has slowed down, may turn faster.
+  EXPECT_GT(plan.turn_rates[0], 0.0);
+  EXPECT_LT(plan.turn_rates[0], input.turn_rates[0] - 0.05);
+  EXPECT_GE(plan.turn_rates[2], plan.turn_rates[0]);
+  for (int k = 0; k < plan.horizon; ++k) {
+    const double forward = ToLocal(plan.predicted[k + 1].velocity, plan.predicted_heading[k]).x();
+    EXPECT_LE(forward, 0.8 - 3.6 / kPi * std::abs(plan.turn_rates[k]) + 1e-6) << "step " << k;
+  }
+}
+
+TEST(Lmpc, GovernorLeavesFeasibleTurnsAlone) {
+  const std::vector<Obstacle> none;
+  FootstepInput input = WalkingInput(&none);
+  for (int k = 0; k < 3; ++k) input.turn_rates[k] = 0.2;
+  Lmpc lmpc;
+  const FootstepPlan& plan = lmpc.Solve(input);
+  ASSERT_TRUE(IsUsable(plan.status));
+  for (int k = 0; k < plan.horizon; ++k) EXPECT_DOUBLE_EQ(plan.turn_rates[k], 0.2);
 }
 
 }  // namespace

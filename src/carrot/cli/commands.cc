@@ -105,6 +105,20 @@ void AddScenariosCommand(CLI::App& app) {
   });
 }
 
+// Options of the RRT-LMPC expert, shared by `run` and `collect`.
+void AddRrtOptions(CLI::App& command, RrtParams* rrt) {
+  command.add_option("--rrt-algorithm", rrt->algorithm, "expert path planner: rrt, rrtstar or rrtconnect (OMPL)")
+      ->check(CLI::IsMember(RrtAlgorithmNames()));
+  command.add_option("--rrt-iterations", rrt->iterations, "planner iterations per plan (deterministic budget)")
+      ->check(CLI::Range(1, 10000000));
+  command.add_option("--rrt-candidates", rrt->candidates, "independent plans per (re)plan; the shortest is kept")
+      ->check(CLI::Range(1, 1000));
+  command.add_option("--rrt-time-limit", rrt->time_limit, "wall-time cap per plan, s")->check(CLI::PositiveNumber);
+  command.add_option("--rrt-margin", rrt->inflation_margin, "extra obstacle inflation beyond r_robot for planning, m")
+      ->check(CLI::NonNegativeNumber);
+  command.add_option("--rrt-lookahead", rrt->lookahead, "subgoal distance along the path, m")->check(CLI::PositiveNumber);
+}
+
 void AddRunCommand(CLI::App& app) {
   auto* command = app.add_subcommand("run", "Walk a planner over a suite and report outcomes, steps, time and reward");
   struct Options {
@@ -125,9 +139,11 @@ void AddRunCommand(CLI::App& app) {
     double push_magnitude = 0.0;
     bool json = false;
     bool quiet = false;
+    RrtParams rrt;
   };
   auto o = std::make_shared<Options>();
-  command->add_option("--planner", o->planner, "high-level planner: lmpc (goal-direct LMPC baseline)");
+  command->add_option("--planner", o->planner,
+                      "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC)");
   command->add_option("--policy", o->policy, "policy file for --planner policy");
   auto* suite = command->add_option("--suite", o->suite, "train, unseen, or a scenario file / folder");
   auto* scenario = command->add_option("--scenario", o->scenario, "one scenario file");
@@ -146,6 +162,7 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--out", o->out, "folder for per-episode trajectories and summary.json");
   command->add_flag("--json", o->json, "print one JSON object on stdout");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  AddRrtOptions(*command, &o->rrt);
   command->callback([o]() {
     std::string source = !o->suite.empty() ? o->suite : !o->scenario.empty() ? o->scenario : o->suite_dir;
     if (source.empty()) Fail("run: give --suite, --scenario or --suite-dir");
@@ -159,6 +176,7 @@ void AddRunCommand(CLI::App& app) {
     request.seed = o->seed;
     request.threads = o->threads;
     request.stack.policy_path = o->policy;
+    request.stack.rrt = o->rrt;
     request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;

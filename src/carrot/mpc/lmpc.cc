@@ -68,6 +68,25 @@ double Lmpc::ForwardVelocityLimit(double turn_rate) const {
                   params_.forward_velocity_max - params_.maneuver_alpha / kPi * std::abs(turn_rate));
 }
 
+std::array<double, kMaxHorizon> Lmpc::GovernTurnRates(const std::array<double, kMaxHorizon>& commanded,
+                                                      const ComState& x0, double heading0) const {
+  // The slowest forward speed reachable at the end of step k follows from the LIP step map
+  // v_{k+1} = C v_k - beta S (f_k - p_k) with the foot at most l_max ahead: C u_k - beta S l_max.
+  // A turn whose maneuverability bound lies below that speed has no feasible footstep, so it is
+  // slowed to the fastest turn the bound still admits (with a small speed margin).
+  std::array<double, kMaxHorizon> rates = commanded;
+  if (!params_.turn_governor) return rates;
+  const double c = lip_.cosh_step(), bs = lip_.beta() * lip_.sinh_step();
+  double slowest = Eigen::Vector2d(std::cos(heading0), std::sin(heading0)).dot(x0.velocity);
+  for (int k = 0; k < params_.horizon; ++k) {
+    slowest = std::max(params_.forward_velocity_min, c * slowest - bs * params_.reach);
+    const double headroom = params_.forward_velocity_max - params_.turn_governor_margin - slowest;
+    const double cap = std::max(0.0, headroom * kPi / params_.maneuver_alpha);
+    rates[k] = std::clamp(rates[k], -cap, cap);
+  }
+  return rates;
+}
+
 void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan) const {
   const int steps = params_.horizon;
   const int n = variables();
@@ -87,9 +106,10 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
       free_velocity[k][axis] = state.y();
     }
   }
+  const std::array<double, kMaxHorizon> turn_rates = GovernTurnRates(input.turn_rates, x0, heading0);
   std::array<double, kMaxHorizon + 1> heading{};
   heading[0] = heading0;
-  for (int k = 0; k < steps; ++k) heading[k + 1] = heading[k] + lip_.step_duration() * input.turn_rates[k];
+  for (int k = 0; k < steps; ++k) heading[k + 1] = heading[k] + lip_.step_duration() * turn_rates[k];
 
   // Obstacles in range and their hull boundary points (queried once: ellipses need a root search).
   in_range_.clear();
@@ -139,7 +159,7 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
     // Walking velocity and maneuverability on v_{k+1}, heading frame of step k.
     AddGainRow(velocity_gain_[k + 1], steps, forward, 1.0, problem->constraints.row(row));
     double offset = forward.dot(free_velocity[k + 1]);
-    const double forward_max = ForwardVelocityLimit(input.turn_rates[k]);
+    const double forward_max = ForwardVelocityLimit(turn_rates[k]);
     problem->lower(row) = params_.forward_velocity_min - offset;
     problem->upper(row) = forward_max - offset;
     ++row;
@@ -186,7 +206,7 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
   plan->obstacle_constraints = obstacles_used;
   plan->predicted[0] = x0;
   for (int k = 0; k <= steps; ++k) plan->predicted_heading[k] = heading[k];
-  for (int k = 0; k < steps; ++k) plan->turn_rates[k] = input.turn_rates[k];
+  for (int k = 0; k < steps; ++k) plan->turn_rates[k] = turn_rates[k];
 }
 
 void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep,
@@ -204,7 +224,7 @@ void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan
     } else {
       const double th = plan.predicted_heading[k];
       const Eigen::Vector2d forward(std::cos(th), std::sin(th)), lateral(-std::sin(th), std::cos(th));
-      const double forward_max = ForwardVelocityLimit(input.turn_rates[k]);
+      const double forward_max = ForwardVelocityLimit(plan.turn_rates[k]);
       const double forward_target = std::clamp(forward.dot(state.velocity), params_.forward_velocity_min, forward_max);
       const double lateral_target =
           stance_sign * std::clamp(std::abs(lateral.dot(state.velocity)), params_.lateral_velocity_min,

@@ -25,6 +25,10 @@ struct LmpcParams {
   double slack_regularisation = 1e-6;  // keeps the slack's Hessian entry positive
   double feasibility_tolerance = 1e-6; // accepted violation of the hard constraints
   double slack_tolerance = 1e-5;       // slack above this reports kObstacleRelaxed, m
+  // Turn-rate governor (ours): a commanded omega_k whose maneuverability bound lies below the
+  // slowest forward speed the LIP can reach by then is slowed to the fastest feasible turn.
+  bool turn_governor = true;
+  double turn_governor_margin = 0.05;  // m/s kept between that speed and the bound
   AlglibQpSettings solver;             // ALGLIB BLEIC, warm-started
 };
 
@@ -49,6 +53,9 @@ class Lmpc final : public FootstepController {
  private:
   // Upper bound of the heading-frame forward velocity at a step end while turning at `turn_rate`.
   double ForwardVelocityLimit(double turn_rate) const;
+  // The commanded turning rates, each slowed to what the maneuverability bound allows (see .cc).
+  std::array<double, kMaxHorizon> GovernTurnRates(const std::array<double, kMaxHorizon>& commanded, const ComState& x0,
+                                                  double heading0) const;
   // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc).
   void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, Eigen::VectorXd* z) const;
 

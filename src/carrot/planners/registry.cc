@@ -13,7 +13,7 @@ std::string JoinNames(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::vector<std::string> PlannerNames() { return {"lmpc"}; }
+std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc"}; }
 std::vector<std::string> WalkerNames() { return {"lip"}; }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options) {
@@ -22,6 +22,13 @@ StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, c
     params.subgoal.horizon = options.lmpc.horizon;
     params.subgoal.step_duration = options.lip.step_duration;
     return std::unique_ptr<SubgoalPlanner>(std::make_unique<GoalDirectPlanner>(params));
+  }
+  if (name == "rrt-lmpc") {
+    RrtParams params = options.rrt;
+    params.subgoal.horizon = options.lmpc.horizon;
+    params.subgoal.step_duration = options.lip.step_duration;
+    if (Status valid = ValidateRrtParams(params); !valid.ok()) return valid;
+    return std::unique_ptr<SubgoalPlanner>(std::make_unique<RrtExpertPlanner>(params));
   }
   return Status::Error("unknown planner '" + name + "' (available: " + JoinNames(PlannerNames()) + ")");
 }

@@ -6,6 +6,7 @@
 
 #include "carrot/core/status.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/planners/subgoal_planner.h"
 #include "carrot/sim/lip_walker.h"
 
@@ -15,6 +16,7 @@ struct StackOptions {
   LmpcParams lmpc;
   LipParams lip;
   DisturbanceParams disturbances;
+  RrtParams rrt;            // for --planner rrt-lmpc
   std::string policy_path;  // for --planner policy (later)
 };
 

@@ -1,0 +1,102 @@
+#pragma once
+// The RRT-LMPC expert (SPEC 9): a sampling-based planner (OMPL: RRT, RRT* or RRT-Connect) finds
+// a collision-free path on the global map with inflated obstacles; once per walking step the
+// expert takes the point `lookahead` metres further along the path (pulled back while the
+// straight line to it is not clear), and commands it as a polar action a = (d_c, phi_c) with
+// d_c <= 3 m and |phi_c| <= pi/4, which the LMPC then follows. It replans when the robot strays
+// from the path or stops making progress along it.
+//
+// Reproducibility: every random number OMPL's planner uses comes from a sampler seeded from
+// (episode seed, replan count); the planner is stopped by an iteration budget rather than a
+// clock (a wall-time cap only guards against pathological cases), and path shortcutting is
+// deterministic. The same seed gives the same episode on every run and thread count.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "carrot/core/status.h"
+#include "carrot/planners/subgoal_planner.h"
+
+namespace carrot {
+
+struct RrtParams {
+  std::string algorithm = "rrt";     // rrt | rrtstar | rrtconnect
+  double robot_radius = 0.25;        // r_robot, m
+  double inflation_margin = 0.15;    // obstacles are inflated by r_robot + this for planning, m
+  double range = 1.0;                // longest tree edge, m
+  double goal_bias = 0.05;           // share of samples drawn at the goal (RRT, RRT*)
+  int iterations = 20000;            // planner iterations per plan (the deterministic budget)
+  int candidates = 8;                // independent plans per (re)plan; the shortest path is kept
+  double time_limit = 0.5;           // wall-time cap per plan, s (a guard; the budget stops first)
+  double resolution = 0.05;          // collision-check spacing along edges, m
+  double area_margin = 2.0;          // sampling box = scenario bounds grown by this, m
+  double lookahead = 3.0;            // subgoal distance along the path, m (clipped to d_c <= 3 m)
+  double line_of_sight_margin = 0.05;  // the line to the subgoal must clear r_robot + this, m
+  double stray_distance = 0.8;       // replan when the CoM is farther than this from the path, m
+  int stall_steps = 10;              // replan when the path progress grew < stall_progress ...
+  double stall_progress = 0.3;       // ... m over this many steps
+  int max_replans = 30;              // per episode; past it the expert keeps its last path
+  SubgoalParams subgoal;
+};
+
+// Names accepted by RrtParams::algorithm.
+std::vector<std::string> RrtAlgorithmNames();
+Status ValidateRrtParams(const RrtParams& params);
+
+struct RrtStats {
+  int plans = 0;           // successful plans this episode
+  int failures = 0;        // plans that found no exact path within the budget
+  int replans = 0;         // plans after the first
+  double plan_ms_total = 0.0;
+  double path_length = 0.0;  // of the current path, m
+};
+
+// A planar path planner on the scenario's inflated obstacles (OMPL behind this interface).
+class PathPlanner {
+ public:
+  explicit PathPlanner(const RrtParams& params);
+  ~PathPlanner();
+  PathPlanner(const PathPlanner&) = delete;
+  PathPlanner& operator=(const PathPlanner&) = delete;
+
+  // A shortcut collision-free path from `from` to the scenario's goal, or an error.
+  StatusOr<std::vector<Eigen::Vector2d>> Plan(const Scenario& scenario, const Eigen::Vector2d& from, uint32_t seed);
+  // True when the segment keeps at least `clearance` from every obstacle (checked every resolution m).
+  bool SegmentClear(const Scenario& scenario, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    double clearance) const;
+
+ private:
+  RrtParams params_;
+};
+
+class RrtExpertPlanner final : public SubgoalPlanner {
+ public:
+  explicit RrtExpertPlanner(const RrtParams& params = {});
+  std::string name() const override { return "rrt-lmpc"; }
+  void Reset(const Scenario& scenario, uint64_t seed) override;
+  SubgoalCommand Plan(const PlannerObservation& observation) override;
+
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  const RrtStats& stats() const { return stats_; }
+
+ private:
+  bool Replan(const Eigen::Vector2d& from);
+  // Arc length of the projection of `point` onto the path, searched forward from the current
+  // segment; sets *distance to the distance from the path.
+  double Project(const Eigen::Vector2d& point, double* distance);
+  Eigen::Vector2d PointAt(double arc_length) const;
+
+  RrtParams params_;
+  PathPlanner planner_;
+  Scenario scenario_;
+  uint64_t seed_ = 0;
+  std::vector<Eigen::Vector2d> path_;
+  std::vector<double> arc_;     // cumulative arc length at each path vertex
+  int segment_ = 0;             // current segment index (monotone along the path)
+  double progress_ = 0.0;       // arc length reached
+  std::vector<double> history_;  // progress at each step since the last plan
+  int attempts_ = 0;            // plans tried this episode (seeds the next)
+  RrtStats stats_;
+};
+
+}  // namespace carrot

@@ -1,0 +1,142 @@
+#include "carrot/planners/rrt_expert.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "carrot/core/angles.h"
+#include "carrot/mpc/lmpc.h"
+#include "carrot/planners/registry.h"
+#include "carrot/sim/episode.h"
+#include "carrot/sim/lip_walker.h"
+
+namespace carrot {
+namespace {
+
+// Two discs sit across the straight line from the start to the goal.
+Scenario TwoObstacles() {
+  Scenario scenario;
+  scenario.name = "two-obstacles";
+  scenario.goal = {7.0, 0.0};
+  scenario.obstacles.push_back(Obstacle::MakeCircle({{2.5, 0.1}, 0.7}).value());
+  scenario.obstacles.push_back(Obstacle::MakeCircle({{5.0, -0.2}, 0.8}).value());
+  return scenario;
+}
+
+EpisodeResult RunExpert(const Scenario& scenario, uint64_t seed, const RrtParams& params = {}) {
+  RrtExpertPlanner planner(params);
+  Lmpc lmpc;
+  LipWalker walker;
+  return EpisodeRunner().Run(scenario, planner, lmpc, walker, seed);
+}
+
+TEST(RrtExpert, SolvesTheTwoObstacleScenarioInEveryOfTenSeeds) {
+  const Scenario scenario = TwoObstacles();
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const EpisodeResult result = RunExpert(scenario, seed);
+    EXPECT_EQ(result.outcome, Outcome::kSuccess) << "seed " << seed;
+    EXPECT_GE(result.min_clearance, 0.25) << "seed " << seed;
+  }
+}
+
+TEST(RrtExpert, EveryAlgorithmSolvesIt) {
+  const Scenario scenario = TwoObstacles();
+  for (const std::string& algorithm : RrtAlgorithmNames()) {
+    RrtParams params;
+    params.algorithm = algorithm;
+    params.iterations = algorithm == "rrtstar" ? 1500 : 20000;  // RRT* refines until its budget
+    EXPECT_EQ(RunExpert(scenario, 3, params).outcome, Outcome::kSuccess) << algorithm;
+  }
+}
+
+TEST(RrtExpert, SameSeedSameEpisodeOtherSeedOtherPath) {
+  const Scenario scenario = TwoObstacles();
+  const EpisodeResult a = RunExpert(scenario, 21), b = RunExpert(scenario, 21);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_DOUBLE_EQ(a.reward, b.reward);
+  EXPECT_DOUBLE_EQ(a.time_s, b.time_s);
+
+  RrtParams one;
+  one.candidates = 1;
+  PathPlanner planner(one);
+  const auto p1 = planner.Plan(scenario, Eigen::Vector2d::Zero(), 1);
+  const auto p1_again = planner.Plan(scenario, Eigen::Vector2d::Zero(), 1);
+  ASSERT_TRUE(p1.ok() && p1_again.ok());
+  ASSERT_EQ(p1->size(), p1_again->size());
+  for (std::size_t i = 0; i < p1->size(); ++i) EXPECT_EQ((*p1)[i], (*p1_again)[i]);
+  bool differs = false;
+  for (uint32_t seed = 2; seed < 12 && !differs; ++seed) {
+    const auto other = planner.Plan(scenario, Eigen::Vector2d::Zero(), seed);
+    ASSERT_TRUE(other.ok());
+    differs = other->size() != p1->size() || ((*other)[1] - (*p1)[1]).norm() > 1e-9;
+  }
+  EXPECT_TRUE(differs) << "RRT ignored its seed";
+}
+
+TEST(RrtExpert, PathKeepsTheInflatedClearanceAndEndsAtTheGoal) {
+  const Scenario scenario = TwoObstacles();
+  const RrtParams params;
+  PathPlanner planner(params);
+  const auto path = planner.Plan(scenario, Eigen::Vector2d::Zero(), 5);
+  ASSERT_TRUE(path.ok()) << path.status().message();
+  EXPECT_EQ(path->front(), Eigen::Vector2d(0.0, 0.0));
+  EXPECT_EQ(path->back(), scenario.goal);
+  const double inflation = params.robot_radius + params.inflation_margin;
+  for (std::size_t i = 0; i + 1 < path->size(); ++i) {
+    for (int s = 0; s <= 100; ++s) {
+      const Eigen::Vector2d p = (*path)[i] + ((*path)[i + 1] - (*path)[i]) * (s / 100.0);
+      EXPECT_GT(scenario.Clearance(p), inflation - 1e-9);
+    }
+  }
+  // Shortcut: two discs need no more than a few corners.
+  EXPECT_LE(path->size(), 5u);
+}
+
+TEST(RrtExpert, CommandsStayInsideTheActionBounds) {
+  const Scenario scenario = TwoObstacles();
+  RrtExpertPlanner planner;
+  planner.Reset(scenario, 4);
+  const LocalMap map;
+  for (double heading : {-3.0, -1.0, 0.0, 1.5, 3.1}) {
+    PlannerObservation observation{&scenario, RestingState({0.0, 0.0}, heading), &map, 0};
+    const SubgoalCommand command = planner.Plan(observation);
+    EXPECT_GE(command.action.distance, 0.0);
+    EXPECT_LE(command.action.distance, 3.0 + 1e-12);
+    EXPECT_LE(std::abs(command.action.direction), kPi / 4 + 1e-12);
+  }
+}
+
+TEST(RrtExpert, UnreachableGoalFallsBackToGoalDirectAndReportsFailures) {
+  Scenario scenario;
+  scenario.name = "boxed-in";
+  scenario.goal = {5.0, 0.0};
+  // A ring of discs around the goal closes every gap wider than the inflated robot.
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2 * kPi * i / 16;
+    scenario.obstacles.push_back(Obstacle::MakeCircle({{5.0 + 1.5 * std::cos(a), 1.5 * std::sin(a)}, 0.4}).value());
+  }
+  RrtParams params;
+  params.iterations = 2000;
+  params.candidates = 2;
+  RrtExpertPlanner planner(params);
+  planner.Reset(scenario, 1);
+  const LocalMap map;
+  PlannerObservation observation{&scenario, RestingState({0.0, 0.0}, 0.0), &map, 0};
+  const SubgoalCommand command = planner.Plan(observation);
+  EXPECT_TRUE(planner.path().empty());
+  EXPECT_EQ(planner.stats().failures, 1);
+  EXPECT_NEAR(command.action.direction, 0.0, 1e-12);  // straight at the goal
+  EXPECT_NEAR(command.action.distance, 3.0, 1e-12);
+}
+
+TEST(RrtExpert, RegistryBuildsItAndRejectsAnUnknownAlgorithm) {
+  StackOptions options;
+  EXPECT_TRUE(MakePlanner("rrt-lmpc", options).ok());
+  options.rrt.algorithm = "prm";
+  const auto bad = MakePlanner("rrt-lmpc", options);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("prm"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace carrot

@@ -1,0 +1,224 @@
+#include "carrot/sim/navigation_env.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "carrot/core/angles.h"
+#include "carrot/mpc/lmpc.h"
+#include "carrot/sim/env_batch.h"
+#include "carrot/sim/lip_walker.h"
+#include "carrot/world/generator.h"
+
+namespace carrot {
+namespace {
+
+Scenario OneDisc() {
+  Scenario scenario;
+  scenario.name = "one-disc";
+  scenario.goal = {8.0, 0.0};
+  scenario.obstacles.push_back(Obstacle::MakeCircle({{3.0, 0.0}, 0.5}).value());
+  return scenario;
+}
+
+// The LMPC without any obstacle information: walks straight into whatever is in the way.
+class BlindLmpc final : public FootstepController {
+ public:
+  std::string name() const override { return "blind"; }
+  void Reset() override { lmpc_.Reset(); }
+  int horizon() const override { return lmpc_.horizon(); }
+  const FootstepPlan& Solve(const FootstepInput& input) override {
+    FootstepInput blind = input;
+    blind.obstacles = nullptr;
+    return lmpc_.Solve(blind);
+  }
+
+ private:
+  Lmpc lmpc_;
+};
+
+// A controller that never finds a footstep.
+class NoFootstep final : public FootstepController {
+ public:
+  std::string name() const override { return "none"; }
+  void Reset() override {}
+  int horizon() const override { return 3; }
+  const FootstepPlan& Solve(const FootstepInput&) override {
+    plan_.status = FootstepStatus::kInfeasible;
+    return plan_;
+  }
+
+ private:
+  FootstepPlan plan_;
+};
+
+const SubgoalAction kStraight{3.0, 0.0};
+
+TEST(NavigationEnv, FirstObservationOfAKnownScenario) {
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  const Observation& o = env.Reset(OneDisc(), 1);
+  const auto& s = o.scalars;
+  EXPECT_DOUBLE_EQ(s[kPositionX], 0.0);
+  EXPECT_DOUBLE_EQ(s[kPositionY], 0.0);
+  EXPECT_DOUBLE_EQ(s[kVelocityX], 0.0);
+  EXPECT_DOUBLE_EQ(s[kVelocityY], 0.0);
+  EXPECT_DOUBLE_EQ(s[kHeading], 0.0);  // facing the goal
+  EXPECT_DOUBLE_EQ(s[kStanceFoot], -1.0);  // left stance first
+  EXPECT_DOUBLE_EQ(s[kGoalDistance], 8.0);
+  EXPECT_DOUBLE_EQ(s[kGoalBearing], 0.0);
+  EXPECT_NEAR(s[kObstacleDistance], 2.5, 1e-9);
+  EXPECT_DOUBLE_EQ(s[kGoalX], 8.0);
+  EXPECT_DOUBLE_EQ(s[kGoalY], 0.0);
+
+  // The disc covers robot-frame x in [2.5, 3.5], y in [-0.5, 0.5]: rows 10..21, columns 26..37.
+  EXPECT_EQ(o.grid.at(16, 31), 1);
+  EXPECT_EQ(o.grid.at(16, 32), 1);
+  EXPECT_EQ(o.grid.at(10, 31), 1);
+  EXPECT_EQ(o.grid.at(21, 32), 1);
+  EXPECT_EQ(o.grid.at(9, 31), 0);
+  EXPECT_EQ(o.grid.at(22, 31), 0);
+  EXPECT_EQ(o.grid.at(16, 25), 0);
+  EXPECT_EQ(o.grid.at(16, 38), 0);
+  const int occupied = o.grid.CountOccupied();
+  EXPECT_GE(occupied, 89);   // the disc's area is 89 cells
+  EXPECT_LE(occupied, 130);  // plus the partly covered boundary cells
+
+  const auto n = NormalisedScalars(o);
+  EXPECT_FLOAT_EQ(n[kGoalDistance], 8.0f / 15.0f);
+  EXPECT_FLOAT_EQ(n[kObstacleDistance], 2.5f / 4.5f);
+  EXPECT_FLOAT_EQ(n[kGoalX], 0.8f);
+  EXPECT_FLOAT_EQ(n[kStanceFoot], -1.0f);
+}
+
+TEST(NavigationEnv, TurningLeftPutsTheDiscInTheRightColumns) {
+  Scenario scenario = OneDisc();
+  scenario.start_heading = kPi / 2;  // facing +y: the disc at (3, 0) is on the robot's right
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  const Observation& o = env.Reset(scenario, 1);
+  // Robot frame: x = 0, y = -3 -> column 63 edge; the disc spans y in [-3.5, -2.5]: columns >= 58.
+  int right = 0, left = 0;
+  for (int row = 0; row < 64; ++row) {
+    for (int col = 0; col < 64; ++col) (col >= 32 ? right : left) += o.grid.at(row, col);
+  }
+  EXPECT_GT(right, 0);
+  EXPECT_EQ(left, 0);
+  EXPECT_NEAR(o.scalars[kGoalBearing], -kPi / 2, 1e-12);
+}
+
+TEST(NavigationEnv, SuccessPaysTheGoalRewardAndTerminates) {
+  Scenario scenario;
+  scenario.name = "near";
+  scenario.goal = {1.0, 0.0};
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  env.Reset(scenario, 1);
+  StepResult last;
+  int steps = 0;
+  while (!env.done()) {
+    last = env.Step(kStraight);
+    ++steps;
+  }
+  EXPECT_EQ(last.outcome, Outcome::kSuccess);
+  EXPECT_TRUE(last.terminated);
+  EXPECT_FALSE(last.truncated);
+  EXPECT_NEAR(last.reward.terminal, 60.0 * std::exp(-0.4 * steps / 150.0) + 40.0, 1e-9);
+  EXPECT_LE(env.observation().scalars[kGoalDistance], 0.3 + 1e-9);
+}
+
+TEST(NavigationEnv, WalkingBlindIntoADiscIsACollision) {
+  BlindLmpc blind;
+  LipWalker walker;
+  NavigationEnv env(blind, walker);
+  env.Reset(OneDisc(), 1);
+  StepResult last;
+  while (!env.done()) last = env.Step(kStraight);
+  EXPECT_EQ(last.outcome, Outcome::kCollision);
+  EXPECT_TRUE(last.terminated);
+  EXPECT_DOUBLE_EQ(last.reward.terminal, -80.0);
+  EXPECT_LT(last.clearance, 0.25);
+  EXPECT_LT(env.walker_state().com.position.x(), 2.75);  // stopped at the disc, not past it
+}
+
+TEST(NavigationEnv, NoFootstepIsAFall) {
+  NoFootstep none;
+  LipWalker walker;
+  NavigationEnv env(none, walker);
+  env.Reset(OneDisc(), 1);
+  const StepResult last = env.Step(kStraight);
+  EXPECT_EQ(last.outcome, Outcome::kFall);
+  EXPECT_TRUE(last.terminated);
+  EXPECT_DOUBLE_EQ(last.reward.terminal, -80.0);
+  EXPECT_EQ(env.result().steps, 1);
+}
+
+TEST(NavigationEnv, TimeOutTruncatesWithItsPenaltyAndAnEndedEpisodeStaysEnded) {
+  Lmpc lmpc;
+  LipWalker walker;
+  EpisodeParams params;
+  params.max_steps = 3;
+  NavigationEnv env(lmpc, walker, params);
+  env.Reset(OneDisc(), 1);
+  env.Step(kStraight);
+  env.Step(kStraight);
+  EXPECT_FALSE(env.done());
+  const StepResult last = env.Step(kStraight);
+  EXPECT_EQ(last.outcome, Outcome::kTimeout);
+  EXPECT_TRUE(last.truncated);
+  EXPECT_FALSE(last.terminated);
+  EXPECT_DOUBLE_EQ(last.reward.terminal, -70.0);
+  const double time = env.walker_state().time;
+  const StepResult again = env.Step(kStraight);
+  EXPECT_EQ(again.outcome, Outcome::kTimeout);
+  EXPECT_EQ(env.result().steps, 3);
+  EXPECT_DOUBLE_EQ(env.walker_state().time, time);
+}
+
+TEST(NavigationEnv, RewardAddsUpToTheEpisodeTotalAndStepsAdvanceTheObservation) {
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  env.Reset(OneDisc(), 1);
+  double total = 0.0;
+  double previous_x = env.observation().scalars[kPositionX];
+  for (int i = 0; i < 5; ++i) {
+    const StepResult& r = env.Step(SubgoalAction{2.0, 0.3});
+    total += r.reward.total;
+    EXPECT_GE(r.reward.total, 0.0);
+    EXPECT_LE(r.reward.total, 1.0);  // no terminal: the weighted terms lie in [0, 1]
+    EXPECT_DOUBLE_EQ(env.observation().scalars[kStanceFoot], i % 2 == 0 ? 1.0 : -1.0);
+    EXPECT_GE(env.observation().scalars[kPositionX], previous_x);  // the first step starts at rest
+    previous_x = env.observation().scalars[kPositionX];
+  }
+  EXPECT_GT(previous_x, 0.5);
+  EXPECT_NEAR(env.result().reward, total, 1e-12);
+  EXPECT_EQ(env.result().steps, 5);
+  EXPECT_NEAR(env.walker_state().time, 2.0, 1e-9);
+}
+
+TEST(EnvBatch, ParallelStepsEqualSequentialOnes) {
+  const auto scenarios = EmbeddedSuite("unseen").value();
+  auto factory = [] { return EnvParts{std::make_unique<Lmpc>(), std::make_unique<LipWalker>()}; };
+  EnvBatch parallel(4, factory, 2), sequential(4, factory, 1);
+  for (int i = 0; i < 4; ++i) {
+    parallel.Reset(i, scenarios[i], 10 + i);
+    sequential.Reset(i, scenarios[i], 10 + i);
+  }
+  std::vector<SubgoalAction> actions(4);
+  for (int t = 0; t < 20; ++t) {
+    for (int i = 0; i < 4; ++i) actions[i] = {1.0 + 0.1 * i, 0.2 * std::sin(t + i)};
+    parallel.Step(actions);
+    sequential.Step(actions);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(parallel.env(i).observation().scalars, sequential.env(i).observation().scalars);
+      EXPECT_EQ(parallel.last(i).reward.total, sequential.last(i).reward.total);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace carrot
