@@ -15,6 +15,7 @@ PACKAGES=(
   nlohmann-json3-dev       # JSON output
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas0-pthread     # fast BLAS for Eigen users and LibTorch
+  libhdf5-dev              # demonstration datasets (HDF5, C++ API)
 )
 
 missing=()

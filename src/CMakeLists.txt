@@ -30,6 +30,7 @@ add_library(carrot_mpc STATIC
   carrot/mpc/lmpc.cc
   carrot/mpc/qp_problem.cc
   carrot/mpc/alglib_qp.cc
+  carrot/mpc/active_set_shortcut.cc
   carrot/mpc/ipopt_qp.cc)
 target_include_directories(carrot_mpc PRIVATE ${ALGLIB_INCLUDE_DIRS})
 target_link_libraries(carrot_mpc PUBLIC carrot_lip carrot_world PRIVATE ${ALGLIB_LIB} PkgConfig::IPOPT)
@@ -55,6 +56,14 @@ add_library(carrot_planners STATIC
 target_include_directories(carrot_planners PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(carrot_planners PUBLIC carrot_sim PRIVATE ${OMPL_LIBRARIES})
 
+# HDF5 stays behind the dataset module.
+add_library(carrot_data STATIC
+  carrot/data/demonstrations.cc
+  carrot/data/collect.cc)
+target_include_directories(carrot_data PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(carrot_data PRIVATE ${HDF5_DEFINITIONS} ${HDF5_CXX_DEFINITIONS})
+target_link_libraries(carrot_data PUBLIC carrot_planners PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+
 add_library(carrot_eval STATIC
   carrot/eval/metrics.cc
   carrot/eval/runner.cc)
@@ -66,5 +75,7 @@ target_link_libraries(carrot_bench_lib PUBLIC carrot_eval PRIVATE nlohmann_json:
 
 add_executable(carrot
   carrot/cli/main.cc
-  carrot/cli/commands.cc)
-target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+  carrot/cli/common.cc
+  carrot/cli/commands.cc
+  carrot/cli/collect_command.cc)
+target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval carrot_data CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

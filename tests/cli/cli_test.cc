@@ -89,4 +89,38 @@ TEST(Cli, ScenariosCommandIsDeterministic) {
   EXPECT_EQ(RunCarrot("run --planner lmpc --suite-dir " + a.string() + " --max-steps 2 --quiet", true).exit_code, 0);
 }
 
+TEST(Cli, CollectWritesTheDatasetAndReportsItsStatistics) {
+  const auto out = std::filesystem::path(testing::TempDir()) / "cli-demos.h5";
+  std::filesystem::remove(out);
+  const CommandResult result = RunCarrot("collect --transitions 200 --quiet --json --out " + out.string(), false);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto json = nlohmann::json::parse(result.output);
+  EXPECT_EQ(json["transitions"], 200);
+  EXPECT_GT(json["episodes"].get<int>(), 0);
+  EXPECT_GE(json["expert_success_rate"].get<double>(), 0.0);
+  EXPECT_GT(json["bytes"].get<long>(), 0);
+  EXPECT_TRUE(std::filesystem::exists(out));
+
+  const CommandResult help = RunCarrot("collect --help", false);
+  EXPECT_NE(help.output.find("/next_observations/grid"), std::string::npos);
+}
+
+TEST(Cli, CollectRefusesABadSuiteAndWritesNothing) {
+  const auto out = std::filesystem::path(testing::TempDir()) / "cli-demos-bad.h5";
+  std::filesystem::remove(out);
+  const CommandResult result = RunCarrot("collect --suite no-such-suite --out " + out.string(), true);
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.output.find("no-such-suite"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, RunRrtLmpcJson) {
+  const CommandResult result = RunCarrot("run --planner rrt-lmpc --suite train --trials 1 --quiet --json", false);
+  ASSERT_EQ(result.exit_code, 0);
+  const auto json = nlohmann::json::parse(result.output);
+  EXPECT_EQ(json["planner"], "rrt-lmpc");
+  EXPECT_GE(json["success_rate"].get<double>(), 0.95);  // measured 1.00 on the train suite
+  EXPECT_NE(RunCarrot("run --planner rrt-lmpc --rrt-algorithm prm --suite train", true).exit_code, 0);
+}
+
 }  // namespace

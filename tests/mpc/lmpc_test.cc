@@ -111,6 +111,34 @@ TEST_F(RecordedInputs, ObjectiveNoWorseThanPerturbedFeasiblePoints) {
   EXPECT_GT(compared, 50);
 }
 
+TEST_F(RecordedInputs, ActiveSetShortcutGivesTheAlglibAnswerAndUsuallyApplies) {
+  // The same sequence of QPs, solved by ALGLIB alone and by ALGLIB behind the shortcut.
+  Lmpc builder;
+  QpProblem problem;
+  FootstepPlan scratch;
+  auto plain = MakeAlglibQpSolver();
+  auto shortcut = MakeActiveSetShortcut(MakeAlglibQpSolver());
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(builder.variables()), b = a;
+  int shortcuts = 0, solved = 0;
+  for (const auto& input : *inputs_) {
+    builder.BuildProblem(input, &problem, &scratch);
+    const QpResult ra = plain->Solve(problem, true, &a);
+    const QpResult rb = shortcut->Solve(problem, true, &b);
+    ASSERT_EQ(ra.status == QpStatus::kSolved, rb.status == QpStatus::kSolved);
+    if (ra.status != QpStatus::kSolved) continue;
+    ++solved;
+    shortcuts += rb.detail.find("KKT") != std::string::npos;
+    EXPECT_LE(problem.MaxViolation(b), 1e-8);
+    // The KKT answer is the exact optimum: never worse than ALGLIB's, and at most a millimetre
+    // away along the cost's flat directions.
+    EXPECT_LE(problem.Objective(b), problem.Objective(a) + 1e-9 * std::max(1.0, std::abs(problem.Objective(a))));
+    EXPECT_NEAR(problem.Objective(b), problem.Objective(a), 1e-7 * std::max(1.0, std::abs(problem.Objective(a))));
+    EXPECT_LE((a.head(6) - b.head(6)).norm(), 1e-3);
+  }
+  EXPECT_GT(solved, 0.95 * inputs_->size());
+  EXPECT_GT(shortcuts, solved / 2) << "the previous active set should usually still be optimal";
+}
+
 TEST_F(RecordedInputs, AgreesWithIpoptOnTheSameQp) {
   Lmpc lmpc;
   QpProblem problem;

@@ -1,5 +1,7 @@
 #include "carrot/cli/commands.h"
 
+#include "carrot/cli/common.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,14 +18,6 @@
 
 namespace carrot::cli {
 namespace {
-
-// Subcommands end by throwing this so main's CLI11 handler sets the exit code.
-[[noreturn]] void Exit(int code) { throw CLI::RuntimeError(code); }
-
-[[noreturn]] void Fail(const std::string& message) {
-  std::fprintf(stderr, "carrot: error: %s\n", message.c_str());
-  Exit(1);
-}
 
 std::string Percent(const MeanStd& rate) {
   char text[64];
@@ -103,20 +97,6 @@ void AddScenariosCommand(CLI::App& app) {
     std::fprintf(stderr, "carrot: wrote %zu scenarios of suite '%s' (seed %llu) to %s\n", scenarios.size(),
                  suite->c_str(), static_cast<unsigned long long>(used_seed), out->c_str());
   });
-}
-
-// Options of the RRT-LMPC expert, shared by `run` and `collect`.
-void AddRrtOptions(CLI::App& command, RrtParams* rrt) {
-  command.add_option("--rrt-algorithm", rrt->algorithm, "expert path planner: rrt, rrtstar or rrtconnect (OMPL)")
-      ->check(CLI::IsMember(RrtAlgorithmNames()));
-  command.add_option("--rrt-iterations", rrt->iterations, "planner iterations per plan (deterministic budget)")
-      ->check(CLI::Range(1, 10000000));
-  command.add_option("--rrt-candidates", rrt->candidates, "independent plans per (re)plan; the shortest is kept")
-      ->check(CLI::Range(1, 1000));
-  command.add_option("--rrt-time-limit", rrt->time_limit, "wall-time cap per plan, s")->check(CLI::PositiveNumber);
-  command.add_option("--rrt-margin", rrt->inflation_margin, "extra obstacle inflation beyond r_robot for planning, m")
-      ->check(CLI::NonNegativeNumber);
-  command.add_option("--rrt-lookahead", rrt->lookahead, "subgoal distance along the path, m")->check(CLI::PositiveNumber);
 }
 
 void AddRunCommand(CLI::App& app) {

@@ -7,5 +7,6 @@ namespace carrot::cli {
 void AddScenariosCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddCollectCommand(CLI::App& app);
 
 }  // namespace carrot::cli

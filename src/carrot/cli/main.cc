@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   carrot::cli::AddScenariosCommand(app);
   carrot::cli::AddRunCommand(app);
+  carrot::cli::AddCollectCommand(app);
   carrot::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);

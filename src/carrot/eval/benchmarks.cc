@@ -10,7 +10,10 @@
 
 #include "carrot/eval/metrics.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/core/angles.h"
 #include "carrot/planners/goal_direct.h"
+#include "carrot/planners/rrt_expert.h"
+#include "carrot/sim/env_batch.h"
 #include "carrot/sim/episode.h"
 #include "carrot/sim/lip_walker.h"
 #include "carrot/world/generator.h"
@@ -182,6 +185,73 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
     report.throughput_steps = steps;
     report.steps_per_second = seconds > 0 ? steps / seconds : 0.0;
   }
+
+  // The MDP as a learner drives it: random actions, resets when an episode ends.
+  {
+    Lmpc lmpc(params);
+    LipWalker walker;
+    NavigationEnv env(lmpc, walker);
+    DeterministicRng rng(11);
+    int episode = 0;
+    env.Reset(scenarios[0], 1);
+    const auto t0 = Clock::now();
+    for (int i = 0; i < options.env_steps; ++i) {
+      if (env.done()) {
+        ++episode;
+        env.Reset(scenarios[episode % scenarios.size()], static_cast<uint64_t>(episode));
+      }
+      env.Step(SubgoalAction{rng.Uniform(0.0, 3.0), rng.Uniform(-kPi / 4, kPi / 4)});
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    report.env_steps_per_second = seconds > 0 ? options.env_steps / seconds : 0.0;
+  }
+  {
+    const int size = options.batch_size;
+    EnvBatch batch(size, [&] { return EnvParts{std::make_unique<Lmpc>(params), std::make_unique<LipWalker>()}; }, 0);
+    DeterministicRng rng(12);
+    int episode = 0;
+    for (int i = 0; i < size; ++i) batch.Reset(i, scenarios[(episode++) % scenarios.size()], static_cast<uint64_t>(i));
+    std::vector<SubgoalAction> actions(size);
+    const int rounds = std::max(1, options.env_steps / size);
+    const auto t0 = Clock::now();
+    for (int r = 0; r < rounds; ++r) {
+      for (int i = 0; i < size; ++i) {
+        if (batch.env(i).done()) {
+          batch.Reset(i, scenarios[episode % scenarios.size()], static_cast<uint64_t>(episode));
+          ++episode;
+        }
+        actions[i] = {rng.Uniform(0.0, 3.0), rng.Uniform(-kPi / 4, kPi / 4)};
+      }
+      batch.Step(actions);
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    report.batch_steps_per_second = seconds > 0 ? rounds * size / seconds : 0.0;
+    report.batch_size = size;
+    report.batch_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+
+  // The expert's path planning.
+  {
+    RrtParams rrt;
+    PathPlanner planner(rrt);
+    std::vector<double> plan_ms, replan_ms;
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+      for (int seed = 0; seed < options.rrt_seeds; ++seed) {
+        const auto t0 = Clock::now();
+        (void)planner.Plan(scenarios[i], scenarios[i].start, static_cast<uint32_t>(seed + 1));
+        plan_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      }
+      RrtExpertPlanner expert(rrt);
+      expert.Reset(scenarios[i], 1);
+      const LocalMap map;
+      const auto t0 = Clock::now();
+      expert.Plan(PlannerObservation{&scenarios[i], RestingState(scenarios[i].start, scenarios[i].InitialHeading()),
+                                     &map, 0});
+      replan_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    report.rrt_plan_ms = ComputeTimingStats(plan_ms);
+    report.expert_replan_ms = ComputeTimingStats(replan_ms);
+  }
   return report;
 }
 
@@ -199,6 +269,12 @@ std::string BenchReportJson(const BenchReport& report) {
   json["perception_us"] = StatsJson(report.perception_us);
   json["walking_steps_per_second"] = report.steps_per_second;
   json["walking_steps_timed"] = report.throughput_steps;
+  json["env_steps_per_second"] = report.env_steps_per_second;
+  json["batch_steps_per_second"] = report.batch_steps_per_second;
+  json["batch_size"] = report.batch_size;
+  json["batch_threads"] = report.batch_threads;
+  json["rrt_plan_ms"] = StatsJson(report.rrt_plan_ms);
+  json["expert_replan_ms"] = StatsJson(report.expert_replan_ms);
   json["nmpc_ms"] = nullptr;   // the nonlinear MPC is not built yet
   json["policy_ms"] = nullptr; // no trained policy yet
   return json.dump(2);
@@ -225,6 +301,12 @@ std::string BenchReportText(const BenchReport& report) {
   out.precision(0);
   out << "  whole walking steps: " << report.steps_per_second << " steps/s on one thread (" << report.throughput_steps
       << " steps)\n";
+  out << "  env steps (random actions): " << report.env_steps_per_second << " steps/s on one thread; batch of "
+      << report.batch_size << " on " << report.batch_threads << " threads: " << report.batch_steps_per_second
+      << " steps/s\n";
+  out.precision(3);
+  row("RRT plan + shortcut", report.rrt_plan_ms, "ms");
+  row("expert (re)plan, best of 8", report.expert_replan_ms, "ms");
   return out.str();
 }
 

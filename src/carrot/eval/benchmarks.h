@@ -20,6 +20,9 @@ struct BenchOptions {
   int ipopt_samples = 1500;         // QPs re-solved by IPOPT (it is slow), spread over the run
   int repeats = 3;                  // replays of the recorded LMPC sequence
   int required_obstacles = 8;       // the headline figure uses solves with this many obstacles in range
+  int env_steps = 6000;             // random-action env steps timed (single env and batch)
+  int batch_size = 8;               // envs in the batch benchmark
+  int rrt_seeds = 8;                // RRT plans per scenario
 };
 
 struct BenchReport {
@@ -33,6 +36,12 @@ struct BenchReport {
   TimingStats perception_us;        // occupancy grid + d_o, step starts with 8 obstacles in the scene
   double steps_per_second = 0.0;    // whole walking steps, one thread
   int throughput_steps = 0;
+  double env_steps_per_second = 0.0;    // NavigationEnv::Step with random actions, one thread
+  double batch_steps_per_second = 0.0;  // EnvBatch of batch_size envs on all cores
+  int batch_size = 0;
+  int batch_threads = 0;
+  TimingStats rrt_plan_ms;          // one OMPL RRT plan + shortcut from the start, unseen suite
+  TimingStats expert_replan_ms;     // one expert (re)plan: best of `candidates` RRT plans
   std::string machine;
 };
 

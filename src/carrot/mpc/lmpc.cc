@@ -49,6 +49,7 @@ Lmpc::Lmpc(const LmpcParams& params, const LipParams& lip) : params_(params), li
     }
   }
   solver_ = MakeAlglibQpSolver(params_.solver);
+  if (params_.active_set_shortcut) solver_ = MakeActiveSetShortcut(std::move(solver_));
   problem_.Resize(variables(), 4 * params_.horizon + 16 * params_.horizon);
   in_range_.reserve(64);
   Reset();

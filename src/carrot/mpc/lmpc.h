@@ -30,6 +30,9 @@ struct LmpcParams {
   bool turn_governor = true;
   double turn_governor_margin = 0.05;  // m/s kept between that speed and the bound
   AlglibQpSettings solver;             // ALGLIB BLEIC, warm-started
+  // Try the previous solve's active set first (one KKT solve, returned only when verified
+  // optimal); ALGLIB runs whenever the check fails. Off: every solve goes to ALGLIB.
+  bool active_set_shortcut = true;
 };
 
 class Lmpc final : public FootstepController {

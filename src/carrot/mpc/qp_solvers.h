@@ -25,6 +25,10 @@ struct AlglibQpSettings {
 // ALGLIB minqp (BLEIC active set, or dense interior point).
 std::unique_ptr<QpSolver> MakeAlglibQpSolver(const AlglibQpSettings& settings = {});
 
+// Wraps `inner`: first tries the previous call's active set with one KKT solve and returns it
+// only when the KKT conditions verify it as the optimum; otherwise runs `inner`.
+std::unique_ptr<QpSolver> MakeActiveSetShortcut(std::unique_ptr<QpSolver> inner);
+
 struct IpoptQpSettings {
   double tolerance = 1e-8;
   int max_iterations = 200;

@@ -1,0 +1,107 @@
+#include "carrot/data/collect.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+
+#include "carrot/core/version.h"
+#include "carrot/world/generator.h"
+
+namespace carrot {
+namespace {
+
+std::string Number(double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.6g", value);
+  return text;
+}
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+}  // namespace
+
+StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, const CollectOptions& options,
+                                            CollectStats* stats, const CollectProgress& progress) {
+  if (suite.empty()) return Status::Error("collect: the suite has no scenarios");
+  if (options.transitions < 1) return Status::Error("collect: --transitions must be at least 1");
+  auto planner = MakePlanner("rrt-lmpc", options.stack);
+  if (!planner.ok()) return planner.status();
+  auto controller = MakeController("rrt-lmpc", options.stack);
+  if (!controller.ok()) return controller.status();
+  auto walker = MakeWalker("lip", options.stack);
+  if (!walker.ok()) return walker.status();
+  SubgoalParams subgoal;
+  subgoal.horizon = options.stack.lmpc.horizon;
+  subgoal.step_duration = options.stack.lip.step_duration;
+  NavigationEnv env(*controller.value(), *walker.value(), options.episode, options.reward, OccupancyGridParams{},
+                    subgoal);
+
+  DemoDataset dataset;
+  for (const auto& scenario : suite) dataset.scenario_names.push_back(scenario.name);
+  const std::size_t n = static_cast<std::size_t>(options.transitions);
+  dataset.grids.reserve(n * kGridCells);
+  dataset.next_grids.reserve(n * kGridCells);
+  *stats = CollectStats{};
+  const auto start = std::chrono::steady_clock::now();
+
+  Observation before;
+  for (int episode = 0; dataset.size() < options.transitions; ++episode) {
+    const int index = episode % static_cast<int>(suite.size());
+    const uint64_t seed = MixSeed(options.seed, static_cast<uint64_t>(episode));
+    before = env.Reset(suite[index], seed);
+    planner.value()->Reset(env.scenario(), seed);
+    ++stats->episodes;
+    int step = 0;
+    while (!env.done() && dataset.size() < options.transitions) {
+      const SubgoalCommand command = planner.value()->Plan(env.planner_observation());
+      const StepResult& result = env.Step(command);
+      const bool cut = !env.done() && dataset.size() + 1 == options.transitions;
+      dataset.Add(before, command.action, result.reward.total, env.observation(), result.terminated,
+                  result.truncated || cut, episode, step++, index);
+      stats->terminal_transitions += result.terminated ? 1 : 0;
+      stats->timeout_transitions += (result.truncated || cut) ? 1 : 0;
+      before = env.observation();
+    }
+    if (env.done()) {
+      ++stats->complete_episodes;
+      const Outcome outcome = env.result().outcome;
+      stats->successes += outcome == Outcome::kSuccess;
+      stats->collisions += outcome == Outcome::kCollision;
+      stats->falls += outcome == Outcome::kFall;
+      stats->timeouts += outcome == Outcome::kTimeout;
+    }
+    if (progress) progress(*stats, dataset.size());
+  }
+  stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const RrtParams& rrt = options.stack.rrt;
+  auto& a = dataset.attributes;
+  a["carrot_version"] = kVersion;
+  a["created_utc"] = UtcNow();
+  a["suite"] = options.suite_name;
+  a["seed"] = std::to_string(options.seed);
+  a["planner"] = "rrt-lmpc";
+  a["rrt_algorithm"] = rrt.algorithm;
+  a["rrt_iterations"] = std::to_string(rrt.iterations);
+  a["rrt_candidates"] = std::to_string(rrt.candidates);
+  a["rrt_inflation_m"] = Number(rrt.robot_radius + rrt.inflation_margin);
+  a["rrt_lookahead_m"] = Number(rrt.lookahead);
+  a["walker"] = "lip";
+  a["mpc_rate_hz"] = Number(options.episode.mpc_rate_hz);
+  a["max_steps"] = std::to_string(options.episode.max_steps);
+  a["episodes"] = std::to_string(stats->episodes);
+  a["complete_episodes"] = std::to_string(stats->complete_episodes);
+  a["expert_success_rate"] = Number(stats->success_rate());
+  a["terminal_share"] = Number(static_cast<double>(stats->terminal_transitions) / dataset.size());
+  a["action_low"] = "0," + Number(-subgoal.max_direction);
+  a["action_high"] = Number(subgoal.max_distance) + "," + Number(subgoal.max_direction);
+  a["grid_layout"] = "64x64, row 0 = 4.5 m ahead, col 0 = 3 m left, cell 0.09375 m, 1 = occupied";
+  return dataset;
+}
+
+}  // namespace carrot

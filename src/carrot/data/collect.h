@@ -1,0 +1,41 @@
+#pragma once
+// `carrot collect`: runs the RRT-LMPC expert over a suite and records its transitions (SPEC 9).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "carrot/data/demonstrations.h"
+#include "carrot/planners/registry.h"
+
+namespace carrot {
+
+struct CollectOptions {
+  int transitions = 10000;    // exactly this many; the episode in progress at the end is cut
+  uint64_t seed = 1;          // episode e runs scenario e mod |suite| with seed MixSeed(seed, e)
+  std::string suite_name = "train";
+  StackOptions stack;         // expert (stack.rrt), LMPC and walker settings
+  EpisodeParams episode;
+  RewardParams reward;
+};
+
+struct CollectStats {
+  int episodes = 0;           // started
+  int complete_episodes = 0;  // ended by the env (not by the cut)
+  int successes = 0;          // among complete episodes
+  int collisions = 0;
+  int falls = 0;
+  int timeouts = 0;
+  int terminal_transitions = 0;
+  int timeout_transitions = 0;  // time-outs plus the cut
+  double seconds = 0.0;
+  double success_rate() const { return complete_episodes ? static_cast<double>(successes) / complete_episodes : 0.0; }
+};
+
+using CollectProgress = std::function<void(const CollectStats&, int transitions)>;
+
+// Collects the dataset in episode order (single-threaded, so the file is the same on every
+// machine); provenance attributes are filled in.
+StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, const CollectOptions& options,
+                                            CollectStats* stats, const CollectProgress& progress = nullptr);
+
+}  // namespace carrot

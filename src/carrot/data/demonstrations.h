@@ -1,0 +1,63 @@
+#pragma once
+// Demonstration datasets (SPEC 9): transitions (s, a, r, s', terminal, timeout) in HDF5 with
+// D4RL-style names. Layout (docs/dataset.md), N transitions:
+//   /observations/grid         uint8   [N, 64, 64]  occupancy grid (perception/occupancy_grid.h)
+//   /observations/scalars      float32 [N, 11]      raw SI scalars, order of sim/navigation_env.h
+//   /next_observations/grid    uint8   [N, 64, 64]
+//   /next_observations/scalars float32 [N, 11]
+//   /actions                   float32 [N, 2]       (d_c m, phi_c rad)
+//   /rewards                   float32 [N]
+//   /terminals                 uint8   [N]          1: success, collision or fall (no bootstrap)
+//   /timeouts                  uint8   [N]          1: time-out at T_max or the collection's cut
+//   /infos/episode             int32   [N]          episode index within the collection
+//   /infos/step                int32   [N]          step index within the episode
+//   /infos/scenario            int32   [N]          index into the attribute `scenario_names`
+// Grids are stored in gzip-compressed, shuffled chunks. Root attributes carry the provenance
+// (carrot version, suite, seed, planner settings, statistics) and `complete` = 1, written last.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "carrot/core/status.h"
+#include "carrot/sim/navigation_env.h"
+
+namespace carrot {
+
+inline constexpr const char* kDemoFormat = "carrot-demonstrations";
+inline constexpr int kDemoFormatVersion = 1;
+inline constexpr int kGridCells = OccupancyGrid::kSize;
+
+struct DemoDataset {
+  std::vector<uint8_t> grids;         // N * 4096
+  std::vector<float> scalars;         // N * 11
+  std::vector<uint8_t> next_grids;    // N * 4096
+  std::vector<float> next_scalars;    // N * 11
+  std::vector<float> actions;         // N * 2
+  std::vector<float> rewards;         // N
+  std::vector<uint8_t> terminals;     // N
+  std::vector<uint8_t> timeouts;      // N
+  std::vector<int32_t> episode;       // N
+  std::vector<int32_t> step;          // N
+  std::vector<int32_t> scenario;      // N
+  std::vector<std::string> scenario_names;
+  std::map<std::string, std::string> attributes;  // provenance, written as string attributes
+
+  int size() const { return static_cast<int>(rewards.size()); }
+  // Appends one transition.
+  void Add(const Observation& observation, const SubgoalAction& action, double reward, const Observation& next,
+           bool terminal, bool timeout, int episode_index, int step_index, int scenario_index);
+  // Checks that every array has the length N implies.
+  Status Validate() const;
+};
+
+// Writes atomically (temporary sibling + rename); parent folders are created.
+Status WriteDemonstrations(const std::filesystem::path& path, const DemoDataset& dataset);
+
+// Reads a file written by WriteDemonstrations; refuses foreign, truncated or incomplete files
+// with a one-line message naming the file and the problem.
+StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path);
+
+}  // namespace carrot

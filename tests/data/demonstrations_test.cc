@@ -1,0 +1,154 @@
+#include "carrot/data/demonstrations.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "carrot/data/collect.h"
+#include "carrot/world/generator.h"
+
+namespace carrot {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempPath(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("carrot-demos-test-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  return folder / name;
+}
+
+std::string ReadBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void WriteBytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+}
+
+// A small real collection: two scenarios of the train suite, 120 transitions.
+const DemoDataset& SmallCollection() {
+  static const DemoDataset dataset = [] {
+    std::vector<Scenario> suite = EmbeddedSuite("train").value();
+    suite = {suite[12], suite[45]};
+    CollectOptions options;
+    options.transitions = 120;
+    options.seed = 3;
+    CollectStats stats;
+    return CollectDemonstrations(suite, options, &stats).value();
+  }();
+  return dataset;
+}
+
+TEST(Demonstrations, CollectionHasConsistentTransitions) {
+  const DemoDataset& d = SmallCollection();
+  ASSERT_EQ(d.size(), 120);
+  ASSERT_TRUE(d.Validate().ok());
+  for (int i = 0; i + 1 < d.size(); ++i) {
+    const bool ended = d.terminals[i] || d.timeouts[i];
+    if (!ended) {
+      // s' of one transition is s of the next within an episode.
+      EXPECT_EQ(d.episode[i + 1], d.episode[i]);
+      EXPECT_EQ(d.step[i + 1], d.step[i] + 1);
+      for (int k = 0; k < kScalarCount; ++k) EXPECT_EQ(d.next_scalars[i * kScalarCount + k], d.scalars[(i + 1) * kScalarCount + k]);
+    } else {
+      EXPECT_EQ(d.episode[i + 1], d.episode[i] + 1);
+      EXPECT_EQ(d.step[i + 1], 0);
+    }
+    EXPECT_GE(d.actions[2 * i], 0.0f);
+    EXPECT_LE(d.actions[2 * i], 3.0f);
+    EXPECT_LE(std::abs(d.actions[2 * i + 1]), 0.7853982f);
+  }
+  EXPECT_EQ(d.timeouts.back() + d.terminals.back(), 1);  // the cut (or a real end) closes the last one
+  EXPECT_EQ(d.attributes.at("planner"), "rrt-lmpc");
+  EXPECT_EQ(d.attributes.at("seed"), "3");
+}
+
+TEST(Demonstrations, WriteThenReadIsIdentical) {
+  const DemoDataset& d = SmallCollection();
+  const fs::path path = TempPath("round-trip.h5");
+  ASSERT_TRUE(WriteDemonstrations(path, d).ok());
+  for (const auto& entry : fs::directory_iterator(path.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "temporary file left behind";
+  }
+  const auto read = ReadDemonstrations(path);
+  ASSERT_TRUE(read.ok()) << read.status().message();
+  EXPECT_EQ(read->grids, d.grids);
+  EXPECT_EQ(read->next_grids, d.next_grids);
+  EXPECT_EQ(read->scalars, d.scalars);
+  EXPECT_EQ(read->next_scalars, d.next_scalars);
+  EXPECT_EQ(read->actions, d.actions);
+  EXPECT_EQ(read->rewards, d.rewards);
+  EXPECT_EQ(read->terminals, d.terminals);
+  EXPECT_EQ(read->timeouts, d.timeouts);
+  EXPECT_EQ(read->episode, d.episode);
+  EXPECT_EQ(read->step, d.step);
+  EXPECT_EQ(read->scenario, d.scenario);
+  EXPECT_EQ(read->scenario_names, d.scenario_names);
+  EXPECT_EQ(read->attributes, d.attributes);
+  // Grids compress well: far below the raw 2 x 120 x 4096 bytes.
+  EXPECT_LT(fs::file_size(path), 2u * 120u * 4096u / 4u);
+}
+
+TEST(Demonstrations, TruncatedFileIsRefused) {
+  const fs::path path = TempPath("whole.h5"), cut = TempPath("truncated.h5");
+  ASSERT_TRUE(WriteDemonstrations(path, SmallCollection()).ok());
+  const std::string bytes = ReadBytes(path);
+  WriteBytes(cut, bytes.substr(0, bytes.size() / 2));
+  const auto read = ReadDemonstrations(cut);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find(cut.string()), std::string::npos);
+}
+
+TEST(Demonstrations, ForeignFilesAreRefusedWithTheReason) {
+  const fs::path text = TempPath("notes.h5");
+  WriteBytes(text, "just some text, not HDF5\n");
+  auto read = ReadDemonstrations(text);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find("not an HDF5 file"), std::string::npos);
+
+  // A valid HDF5 file whose format attribute names something else.
+  const fs::path path = TempPath("good.h5"), foreign = TempPath("foreign.h5");
+  ASSERT_TRUE(WriteDemonstrations(path, SmallCollection()).ok());
+  std::string bytes = ReadBytes(path);
+  const std::string format = kDemoFormat;
+  const auto at = bytes.find(format);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, format.size(), std::string(format.size(), 'x'));
+  WriteBytes(foreign, bytes);
+  read = ReadDemonstrations(foreign);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find("not a carrot demonstration file"), std::string::npos);
+
+  read = ReadDemonstrations(TempPath("missing.h5"));
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find("no such file"), std::string::npos);
+}
+
+TEST(Demonstrations, InconsistentDatasetIsNotWritten) {
+  DemoDataset d = SmallCollection();
+  d.rewards.pop_back();
+  const fs::path path = TempPath("bad.h5");
+  EXPECT_FALSE(WriteDemonstrations(path, d).ok());
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(Demonstrations, CollectionIsReproducible) {
+  std::vector<Scenario> suite = EmbeddedSuite("train").value();
+  suite = {suite[40]};
+  CollectOptions options;
+  options.transitions = 60;
+  CollectStats a_stats, b_stats;
+  const DemoDataset a = CollectDemonstrations(suite, options, &a_stats).value();
+  const DemoDataset b = CollectDemonstrations(suite, options, &b_stats).value();
+  EXPECT_EQ(a.actions, b.actions);
+  EXPECT_EQ(a.rewards, b.rewards);
+  EXPECT_EQ(a.grids, b.grids);
+}
+
+}  // namespace
+}  // namespace carrot
