@@ -27,6 +27,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(Torch REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 

@@ -16,6 +16,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas0-pthread     # fast BLAS for Eigen users and LibTorch
   libhdf5-dev              # demonstration datasets (HDF5, C++ API)
+  libtorch-dev             # the learned subgoal policy (LibTorch 1.13)
 )
 
 missing=()

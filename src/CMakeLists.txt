@@ -48,21 +48,41 @@ add_library(carrot_sim STATIC
   carrot/sim/trajectory_io.cc)
 target_link_libraries(carrot_sim PUBLIC carrot_mpc carrot_perception carrot_rl_reward PRIVATE nlohmann_json::nlohmann_json)
 
+# HDF5 stays behind the dataset module.
+add_library(carrot_dataset STATIC
+  carrot/data/demonstrations.cc)
+target_include_directories(carrot_dataset PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(carrot_dataset PRIVATE ${HDF5_DEFINITIONS} ${HDF5_CXX_DEFINITIONS})
+target_link_libraries(carrot_dataset PUBLIC carrot_sim PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+
+# LibTorch stays behind the learning modules: their public headers (policy.h, trainer.h,
+# config.h) do not include it.
+add_library(carrot_learn STATIC
+  carrot/learn/networks.cc
+  carrot/learn/squashed_gaussian.cc
+  carrot/learn/replay.cc
+  carrot/learn/sac.cc
+  carrot/learn/policy.cc)
+target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+# LibTorch's headers trip GCC 12's -Wextra in many places.
+target_compile_options(carrot_learn PRIVATE -Wno-unused-parameter)
+
 # OMPL stays behind the expert: only rrt_expert.cc sees its headers.
 add_library(carrot_planners STATIC
   carrot/planners/goal_direct.cc
   carrot/planners/rrt_expert.cc
   carrot/planners/registry.cc)
 target_include_directories(carrot_planners PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(carrot_planners PUBLIC carrot_sim PRIVATE ${OMPL_LIBRARIES})
+target_link_libraries(carrot_planners PUBLIC carrot_sim PRIVATE carrot_learn ${OMPL_LIBRARIES})
 
-# HDF5 stays behind the dataset module.
 add_library(carrot_data STATIC
-  carrot/data/demonstrations.cc
   carrot/data/collect.cc)
-target_include_directories(carrot_data PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(carrot_data PRIVATE ${HDF5_DEFINITIONS} ${HDF5_CXX_DEFINITIONS})
-target_link_libraries(carrot_data PUBLIC carrot_planners PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+target_link_libraries(carrot_data PUBLIC carrot_planners carrot_dataset)
+
+add_library(carrot_train STATIC
+  carrot/train/trainer.cc)
+target_link_libraries(carrot_train PUBLIC carrot_learn carrot_planners PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(carrot_train PRIVATE -Wno-unused-parameter)
 
 add_library(carrot_eval STATIC
   carrot/eval/metrics.cc
@@ -77,5 +97,6 @@ add_executable(carrot
   carrot/cli/main.cc
   carrot/cli/common.cc
   carrot/cli/commands.cc
-  carrot/cli/collect_command.cc)
-target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval carrot_data CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+  carrot/cli/collect_command.cc
+  carrot/cli/train_command.cc)
+target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval carrot_data carrot_train CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -12,6 +12,7 @@
 #include "carrot/eval/benchmarks.h"
 #include "carrot/eval/metrics.h"
 #include "carrot/eval/runner.h"
+#include "carrot/learn/policy.h"
 #include "carrot/sim/trajectory_io.h"
 #include "carrot/world/generator.h"
 #include "carrot/world/scenario_io.h"
@@ -104,6 +105,7 @@ void AddRunCommand(CLI::App& app) {
   struct Options {
     std::string planner = "lmpc";
     std::string policy;
+    bool stochastic = false;
     std::string suite;
     std::string scenario;
     std::string suite_dir;
@@ -123,8 +125,9 @@ void AddRunCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   command->add_option("--planner", o->planner,
-                      "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC)");
-  command->add_option("--policy", o->policy, "policy file for --planner policy");
+                      "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC), policy (a trained policy, --policy FILE)");
+  command->add_option("--policy", o->policy, "policy file for --planner policy (e.g. policies/sac-demo/policy.pt)");
+  command->add_flag("--stochastic", o->stochastic, "policy: sample actions instead of the deterministic mean");
   auto* suite = command->add_option("--suite", o->suite, "train, unseen, or a scenario file / folder");
   auto* scenario = command->add_option("--scenario", o->scenario, "one scenario file");
   auto* suite_dir = command->add_option("--suite-dir", o->suite_dir, "folder of scenario files");
@@ -156,6 +159,8 @@ void AddRunCommand(CLI::App& app) {
     request.seed = o->seed;
     request.threads = o->threads;
     request.stack.policy_path = o->policy;
+    request.stack.stochastic = o->stochastic;
+    learn::SetTorchThreads(1);  // one inference thread per episode worker
     request.stack.rrt = o->rrt;
     request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
     request.episode.max_steps = o->max_steps;
@@ -197,12 +202,16 @@ void AddBenchCommand(CLI::App& app) {
   auto quick = std::make_shared<bool>(false);
   command->add_flag("--json", *json, "print one JSON object on stdout");
   command->add_flag("--quick", *quick, "fewer scenarios and samples (for smoke tests)");
+  auto policy = std::make_shared<std::string>("policies/sac-demo/policy.pt");
+  command->add_option("--policy", *policy, "policy file whose inference is timed (default: the committed SAC+demo policy)");
   command->callback([=]() {
     BenchOptions options;
+    options.policy_path = *policy;
     if (*quick) {
       options.scenarios = 3;
       options.ipopt_samples = 100;
       options.repeats = 1;
+      options.policy_samples = 300;
     }
     const BenchReport report = RunBenchmarks(options);
     if (*json) {

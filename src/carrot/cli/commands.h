@@ -8,5 +8,6 @@ void AddScenariosCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddCollectCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
 
 }  // namespace carrot::cli

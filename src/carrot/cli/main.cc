@@ -9,7 +9,8 @@
 
 int main(int argc, char** argv) {
   // Keep freed memory in the process: big per-call buffers otherwise come from fresh mmap pages.
-  mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+  // 32 MiB is the largest mmap threshold glibc accepts on 64-bit (larger values are refused).
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
 
   CLI::App app{"carrot: humanoid navigation by dynamic subgoal pursuit (RL subgoals + linear LIP-MPC)"};
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   carrot::cli::AddScenariosCommand(app);
   carrot::cli::AddRunCommand(app);
   carrot::cli::AddCollectCommand(app);
+  carrot::cli::AddTrainCommand(app);
   carrot::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);

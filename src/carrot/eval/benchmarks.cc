@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "carrot/eval/metrics.h"
+#include "carrot/learn/policy.h"
 #include "carrot/mpc/lmpc.h"
 #include "carrot/core/angles.h"
 #include "carrot/planners/goal_direct.h"
@@ -252,6 +254,33 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
     report.rrt_plan_ms = ComputeTimingStats(plan_ms);
     report.expert_replan_ms = ComputeTimingStats(replan_ms);
   }
+
+  // Policy inference on observations from real env steps (deterministic mean action).
+  if (!options.policy_path.empty() && std::filesystem::exists(options.policy_path)) {
+    auto policy = learn::Policy::Load(options.policy_path);
+    if (policy.ok()) {
+      learn::SetTorchThreads(1);
+      Lmpc lmpc(params);
+      LipWalker walker;
+      NavigationEnv env(lmpc, walker);
+      std::vector<double> ms;
+      int episode = 0;
+      env.Reset(scenarios[0], 1);
+      for (int i = 0; i < options.policy_samples; ++i) {
+        if (env.done()) {
+          ++episode;
+          env.Reset(scenarios[episode % scenarios.size()], static_cast<uint64_t>(episode));
+        }
+        const auto t0 = Clock::now();
+        const SubgoalAction action = policy.value()->Act(env.observation(), false);
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        env.Step(action);
+      }
+      ms.erase(ms.begin(), ms.begin() + std::min<std::size_t>(ms.size(), 20));  // warm-up calls
+      report.policy_ms = ComputeTimingStats(ms);
+      report.policy_path = options.policy_path;
+    }
+  }
   return report;
 }
 
@@ -276,7 +305,12 @@ std::string BenchReportJson(const BenchReport& report) {
   json["rrt_plan_ms"] = StatsJson(report.rrt_plan_ms);
   json["expert_replan_ms"] = StatsJson(report.expert_replan_ms);
   json["nmpc_ms"] = nullptr;   // the nonlinear MPC is not built yet
-  json["policy_ms"] = nullptr; // no trained policy yet
+  if (report.policy_ms.samples > 0) {
+    json["policy_ms"] = StatsJson(report.policy_ms);
+    json["policy_ms"]["policy"] = report.policy_path;
+  } else {
+    json["policy_ms"] = nullptr;  // no policy file found
+  }
   return json.dump(2);
 }
 
@@ -307,6 +341,7 @@ std::string BenchReportText(const BenchReport& report) {
   out.precision(3);
   row("RRT plan + shortcut", report.rrt_plan_ms, "ms");
   row("expert (re)plan, best of 8", report.expert_replan_ms, "ms");
+  if (report.policy_ms.samples > 0) row("policy inference (" + report.policy_path + ")", report.policy_ms, "ms");
   return out.str();
 }
 

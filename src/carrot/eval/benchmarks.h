@@ -23,6 +23,8 @@ struct BenchOptions {
   int env_steps = 6000;             // random-action env steps timed (single env and batch)
   int batch_size = 8;               // envs in the batch benchmark
   int rrt_seeds = 8;                // RRT plans per scenario
+  std::string policy_path;          // time this policy's inference (empty or missing: skipped)
+  int policy_samples = 2000;
 };
 
 struct BenchReport {
@@ -42,6 +44,8 @@ struct BenchReport {
   int batch_threads = 0;
   TimingStats rrt_plan_ms;          // one OMPL RRT plan + shortcut from the start, unseen suite
   TimingStats expert_replan_ms;     // one expert (re)plan: best of `candidates` RRT plans
+  TimingStats policy_ms;            // policy inference, batch 1, one thread (samples = 0: no policy)
+  std::string policy_path;
   std::string machine;
 };
 

@@ -1,5 +1,6 @@
 #include "carrot/planners/registry.h"
 
+#include "carrot/learn/policy.h"
 #include "carrot/planners/goal_direct.h"
 
 namespace carrot {
@@ -13,7 +14,7 @@ std::string JoinNames(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc"}; }
+std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc", "policy"}; }
 std::vector<std::string> WalkerNames() { return {"lip"}; }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options) {
@@ -29,6 +30,13 @@ StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, c
     params.subgoal.step_duration = options.lip.step_duration;
     if (Status valid = ValidateRrtParams(params); !valid.ok()) return valid;
     return std::unique_ptr<SubgoalPlanner>(std::make_unique<RrtExpertPlanner>(params));
+  }
+  if (name == "policy") {
+    if (options.policy_path.empty()) return Status::Error("--planner policy needs --policy FILE");
+    SubgoalParams subgoal;
+    subgoal.horizon = options.lmpc.horizon;
+    subgoal.step_duration = options.lip.step_duration;
+    return learn::MakePolicyPlanner(options.policy_path, options.stochastic, subgoal);
   }
   return Status::Error("unknown planner '" + name + "' (available: " + JoinNames(PlannerNames()) + ")");
 }

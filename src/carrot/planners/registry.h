@@ -17,7 +17,8 @@ struct StackOptions {
   LipParams lip;
   DisturbanceParams disturbances;
   RrtParams rrt;            // for --planner rrt-lmpc
-  std::string policy_path;  // for --planner policy (later)
+  std::string policy_path;  // for --planner policy
+  bool stochastic = false;  // policy: sample instead of the mean action
 };
 
 std::vector<std::string> PlannerNames();

@@ -24,8 +24,7 @@ const std::array<const char*, kScalarCount>& ScalarNames() {
   return names;
 }
 
-std::array<float, kScalarCount> NormalisedScalars(const Observation& observation) {
-  const auto& s = observation.scalars;
+std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScalarCount>& s) {
   const OccupancyGridParams grid;
   std::array<float, kScalarCount> out{};
   out[kPositionX] = static_cast<float>(s[kPositionX] / kPositionScale);
@@ -70,9 +69,13 @@ const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed)
 void NavigationEnv::Observe() {
   const WalkerState& state = walker_.state();
   ComputeLocalMap(scenario_.obstacles, state.com.position, state.heading, grid_, &local_map_);
-  observation_.grid = local_map_.grid;
-  const Eigen::Vector2d to_goal = scenario_.goal - state.com.position;
-  auto& s = observation_.scalars;
+  FillObservation(scenario_, state, local_map_, &observation_);
+}
+
+void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map, Observation* out) {
+  out->grid = map.grid;
+  const Eigen::Vector2d to_goal = scenario.goal - state.com.position;
+  auto& s = out->scalars;
   s[kPositionX] = state.com.position.x();
   s[kPositionY] = state.com.position.y();
   s[kVelocityX] = state.com.velocity.x();
@@ -81,9 +84,9 @@ void NavigationEnv::Observe() {
   s[kStanceFoot] = state.stance == Stance::kLeft ? -1.0 : 1.0;
   s[kGoalDistance] = to_goal.norm();
   s[kGoalBearing] = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - state.heading);
-  s[kObstacleDistance] = local_map_.nearest_obstacle_distance;
-  s[kGoalX] = scenario_.goal.x();
-  s[kGoalY] = scenario_.goal.y();
+  s[kObstacleDistance] = map.nearest_obstacle_distance;
+  s[kGoalX] = scenario.goal.x();
+  s[kGoalY] = scenario.goal.y();
 }
 
 PlannerObservation NavigationEnv::planner_observation() const {

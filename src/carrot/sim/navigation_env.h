@@ -52,7 +52,13 @@ struct Observation {
 
 // Network inputs (documented in docs/mdp.md): positions and goal / 10 m, velocities / 1 m/s,
 // angles / pi, i_l as is, d_g / 15 m, d_o / 4.5 m. Grid cells stay 0/1.
-std::array<float, kScalarCount> NormalisedScalars(const Observation& observation);
+std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScalarCount>& scalars);
+inline std::array<float, kScalarCount> NormalisedScalars(const Observation& observation) {
+  return NormalisedScalars(observation.scalars);
+}
+
+// The observation of `state` in `scenario`, given its already computed local map.
+void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map, Observation* out);
 
 struct PathSample {
   double time = 0.0;

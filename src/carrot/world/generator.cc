@@ -2,11 +2,28 @@
 
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <deque>
 
 #include "carrot/core/angles.h"
 
 namespace carrot {
+
+std::string DeterministicRng::SaveState() const {
+  std::ostringstream out;
+  out << engine_;
+  return out.str();
+}
+
+bool DeterministicRng::LoadState(const std::string& state) {
+  std::istringstream in(state);
+  std::mt19937_64 engine;
+  in >> engine;
+  if (in.fail()) return false;
+  engine_ = engine;
+  return true;
+}
+
 namespace {
 
 // Rounds to 1 mm / 1 mrad so files are short and read back exactly.

@@ -19,6 +19,9 @@ class DeterministicRng {
   int UniformInt(int low, int high);        // [low, high]
   double Normal(double mean, double stddev);
   uint64_t NextU64() { return engine_(); }
+  // The engine state as text (for checkpoints) and back.
+  std::string SaveState() const;
+  bool LoadState(const std::string& state);
 
  private:
   std::mt19937_64 engine_;

@@ -1,0 +1,70 @@
+// `carrot train`: SAC with demonstration bootstrapping (SPEC 10, 12).
+#include <cstdio>
+
+#include "carrot/cli/commands.h"
+#include "carrot/cli/common.h"
+#include "carrot/train/trainer.h"
+
+namespace carrot::cli {
+namespace {
+
+std::string Duration(double seconds) {
+  const long s = static_cast<long>(seconds);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%ldh%02ldm%02lds", s / 3600, (s / 60) % 60, s % 60);
+  return text;
+}
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("train", "Train a subgoal policy: SAC with demonstrations (sac-demo) or without (sac)");
+  command->footer(R"(
+Writes to --out: checkpoint.pt (every --checkpoint-every episodes, atomically), policy.pt (the
+actor, for run --planner policy), config.json, episodes.jsonl (one line per episode) and
+losses.jsonl. A killed run continues with the same command plus --resume.)");
+  auto o = std::make_shared<train::TrainOptions>();
+  auto random_steps = std::make_shared<int>(-1);
+  command->add_option("--algo", o->algo, "sac-demo (default) or sac")->check(CLI::IsMember({"sac-demo", "sac"}));
+  command->add_option("--out", o->out, "run folder")->required();
+  command->add_option("--demos", o->demos, "demonstration file from carrot collect (sac-demo)");
+  command->add_option("--episodes", o->episodes, "training episodes (default 10000)")->check(CLI::Range(1, 100000000));
+  command->add_flag("--resume", o->resume, "continue the run in --out from its checkpoint");
+  command->add_option("--seed", o->seed, "seed of the run");
+  command->add_option("--suite", o->suite, "training scenarios: train (default), unseen, or a file / folder");
+  command->add_option("--rho-start", o->rho_start, "demonstration share of a batch at the start (default 0.8)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--rho-end", o->rho_end, "demonstration share after the decay (default 0)")->check(CLI::Range(0.0, 1.0));
+  command->add_option("--rho-decay", o->rho_decay_fraction, "share of the episodes over which rho decays linearly (default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--updates-per-step", o->updates_per_step, "gradient updates per env step (default 0.25)")
+      ->check(CLI::Range(0.0, 64.0));
+  command->add_option("--random-steps", *random_steps, "uniform random actions first (default 0 with demos, 2000 without)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--replay", o->replay_capacity, "replay buffer capacity (default 100000)")->check(CLI::Range(64, 100000000));
+  command->add_option("--checkpoint-every", o->checkpoint_every, "episodes between checkpoints (default 100)")
+      ->check(CLI::Range(1, 100000000));
+  command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150)")->check(CLI::Range(1, 100000));
+  command->add_option("--threads", o->threads, "LibTorch threads (default 1: fastest for these network sizes)")
+      ->check(CLI::Range(1, 256));
+  command->add_option("--stop-after", o->stop_after, "checkpoint and stop after this many episodes (continue with --resume)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--quiet", o->quiet, "no progress lines");
+  command->callback([o, random_steps]() {
+    o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
+    int last = 0;
+    const Status status = train::Train(*o, [&](const train::TrainProgress& p) {
+      if (o->quiet || (p.episode - last < 10 && p.episode < p.episodes)) return;
+      last = p.episode;
+      std::fprintf(stderr,
+                   "carrot train: episode %6d/%d  reward %7.2f (mean100 %7.2f)  success100 %5.1f %%  rho %.3f  "
+                   "%5.0f env steps/s  %5.1f updates/s  ETA %s\n",
+                   p.episode, p.episodes, p.reward, p.mean_reward, 100.0 * p.success_rate, p.rho,
+                   p.env_steps_per_second, p.updates_per_second, Duration(p.eta_seconds).c_str());
+    });
+    if (!status.ok()) Fail(status.message());
+    if (!o->quiet) std::fprintf(stderr, "carrot train: done; policy in %s\n", (o->out / "policy.pt").string().c_str());
+  });
+}
+
+}  // namespace carrot::cli

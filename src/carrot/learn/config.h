@@ -1,0 +1,35 @@
+#pragma once
+// Plain hyper-parameter structs of the learning module (no LibTorch here).
+#include <array>
+#include <string>
+
+namespace carrot::learn {
+
+// Network widths (SPEC 10 gives the layer structure, the widths are ours; see networks.h).
+struct NetworkConfig {
+  std::array<int, 3> channels = {4, 8, 8};    // conv output channels
+  int first_stride = 2;                       // stride of the first conv
+  int encoder_hidden = 64;                    // first FC of the encoder (then `features`)
+  int features = 64;                          // encoder output
+  std::array<int, 3> hidden = {128, 128, 64}; // head FC widths (the fourth layer is the output)
+  double log_std_min = -5.0;
+  double log_std_max = 2.0;
+
+  std::string ToJson() const;
+  bool operator==(const NetworkConfig& other) const = default;
+};
+
+struct SacConfig {
+  double gamma = 0.99;            // SPEC 10
+  double actor_lr = 5e-4;         // SPEC 10
+  double critic_lr = 1e-3;        // SPEC 10
+  double alpha_lr = 5e-4;         // ours (the actor's rate)
+  double tau = 0.005;             // target smoothing, ours (the common SAC default)
+  double target_entropy = -0.5;   // SPEC 10, of the normalised 2-D action
+  double initial_alpha = 0.1;     // ours
+  NetworkConfig network;
+
+  std::string ToJson() const;
+};
+
+}  // namespace carrot::learn

@@ -1,0 +1,57 @@
+#pragma once
+// A trained subgoal policy (the actor), loaded from a policy file for inference. LibTorch stays
+// behind this header. Inference: batch 1, in c10::InferenceMode, on the calling thread.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "carrot/core/status.h"
+#include "carrot/planners/subgoal_planner.h"
+#include "carrot/sim/navigation_env.h"
+
+namespace carrot::learn {
+
+inline constexpr const char* kPolicyFormat = "carrot-policy";
+inline constexpr int kPolicyFormatVersion = 1;
+
+class Policy {
+ public:
+  static StatusOr<std::unique_ptr<Policy>> Load(const std::filesystem::path& path);
+  ~Policy();
+
+  // The squashed mean action (deterministic) or a sample from `seed`'s stream.
+  SubgoalAction Act(const Observation& observation, bool stochastic);
+  void Seed(uint64_t seed);
+  // Provenance stored in the file (algorithm, episodes, carrot version, ...), as JSON.
+  const std::string& metadata() const;
+
+  struct Impl;
+
+ private:
+  explicit Policy(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// `--planner policy`: the policy's action at each step start (SPEC 1, 8).
+class PolicyPlanner final : public SubgoalPlanner {
+ public:
+  PolicyPlanner(std::unique_ptr<Policy> policy, bool stochastic, const SubgoalParams& subgoal);
+  std::string name() const override { return "policy"; }
+  void Reset(const Scenario& scenario, uint64_t seed) override;
+  SubgoalCommand Plan(const PlannerObservation& observation) override;
+
+ private:
+  std::unique_ptr<Policy> policy_;
+  bool stochastic_;
+  SubgoalParams subgoal_;
+  Observation observation_;
+};
+
+// Builds the policy planner from a file (for the planner registry).
+StatusOr<std::unique_ptr<SubgoalPlanner>> MakePolicyPlanner(const std::string& path, bool stochastic,
+                                                            const SubgoalParams& subgoal);
+
+// Sets LibTorch's intra-op threads for this process (inference: 1).
+void SetTorchThreads(int threads);
+
+}  // namespace carrot::learn

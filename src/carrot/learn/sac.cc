@@ -1,0 +1,167 @@
+#include "carrot/learn/sac.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "carrot/core/atomic_file.h"
+#include "carrot/learn/policy.h"
+#include "carrot/learn/squashed_gaussian.h"
+
+namespace carrot::learn {
+
+std::string SacConfig::ToJson() const {
+  nlohmann::json json;
+  json["gamma"] = gamma;
+  json["actor_lr"] = actor_lr;
+  json["critic_lr"] = critic_lr;
+  json["alpha_lr"] = alpha_lr;
+  json["tau"] = tau;
+  json["target_entropy"] = target_entropy;
+  json["initial_alpha"] = initial_alpha;
+  json["network"] = nlohmann::json::parse(network.ToJson());
+  return json.dump();
+}
+
+SacAgent::SacAgent(const SacConfig& config, uint64_t seed)
+    : config_(config), generator_(at::detail::createCPUGenerator(seed)) {
+  torch::manual_seed(seed);  // parameter initialisation
+  actor_ = Actor(config.network);
+  q1_ = Critic(config.network);
+  q2_ = Critic(config.network);
+  q1_target_ = Critic(config.network);
+  q2_target_ = Critic(config.network);
+  SoftUpdate(*q1_target_, *q1_, 1.0);
+  SoftUpdate(*q2_target_, *q2_, 1.0);
+  log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::requires_grad());
+  actor_optimizer_ = std::make_unique<torch::optim::Adam>(actor_->parameters(), torch::optim::AdamOptions(config.actor_lr));
+  std::vector<torch::Tensor> critic_parameters = q1_->parameters();
+  for (const auto& p : q2_->parameters()) critic_parameters.push_back(p);
+  critic_optimizer_ = std::make_unique<torch::optim::Adam>(critic_parameters, torch::optim::AdamOptions(config.critic_lr));
+  alpha_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
+                                                          torch::optim::AdamOptions(config.alpha_lr));
+}
+
+double SacAgent::alpha() const { return std::exp(log_alpha_.item<double>()); }
+
+std::array<float, 2> SacAgent::Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) {
+  c10::InferenceMode inference;
+  const GaussianOutput g = actor_->forward(grid, scalars);
+  const torch::Tensor a = deterministic ? torch::tanh(g.mean) : SampleSquashed(g.mean, g.log_std, generator_).action;
+  const float* p = a.data_ptr<float>();
+  return {p[0], p[1]};
+}
+
+SacLosses SacAgent::Update(const Batch& b) {
+  SacLosses losses;
+  const double alpha = this->alpha();
+  torch::Tensor target;
+  {
+    torch::NoGradGuard no_grad;
+    const GaussianOutput next = actor_->forward(b.next_grid, b.next_scalars);
+    const SquashedSample sample = SampleSquashed(next.mean, next.log_std, generator_);
+    const torch::Tensor q_next = torch::min(q1_target_->forward(b.next_grid, b.next_scalars, sample.action),
+                                            q2_target_->forward(b.next_grid, b.next_scalars, sample.action));
+    target = b.reward + config_.gamma * b.not_done * (q_next - alpha * sample.log_prob);
+  }
+  const torch::Tensor q1 = q1_->forward(b.grid, b.scalars, b.action);
+  const torch::Tensor q2 = q2_->forward(b.grid, b.scalars, b.action);
+  const torch::Tensor critic_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
+  critic_optimizer_->zero_grad();
+  critic_loss.backward();
+  critic_optimizer_->step();
+
+  const GaussianOutput now = actor_->forward(b.grid, b.scalars);
+  const SquashedSample sample = SampleSquashed(now.mean, now.log_std, generator_);
+  const torch::Tensor q_new = torch::min(q1_->forward(b.grid, b.scalars, sample.action),
+                                         q2_->forward(b.grid, b.scalars, sample.action));
+  const torch::Tensor actor_loss = (alpha * sample.log_prob - q_new).mean();
+  actor_optimizer_->zero_grad();
+  actor_loss.backward();
+  actor_optimizer_->step();
+
+  const torch::Tensor alpha_loss = -(log_alpha_ * (sample.log_prob.detach() + config_.target_entropy)).mean();
+  alpha_optimizer_->zero_grad();
+  alpha_loss.backward();
+  alpha_optimizer_->step();
+
+  SoftUpdate(*q1_target_, *q1_, config_.tau);
+  SoftUpdate(*q2_target_, *q2_, config_.tau);
+
+  losses.critic = critic_loss.item<double>();
+  losses.actor = actor_loss.item<double>();
+  losses.alpha_loss = alpha_loss.item<double>();
+  losses.alpha = this->alpha();
+  losses.q_mean = q1.mean().item<double>();
+  losses.log_prob = sample.log_prob.mean().item<double>();
+  return losses;
+}
+
+std::vector<std::pair<const char*, torch::nn::Module*>> SacAgent::Modules() {
+  return {{"actor", actor_.get()}, {"q1", q1_.get()}, {"q2", q2_.get()},
+          {"q1_target", q1_target_.get()}, {"q2_target", q2_target_.get()}};
+}
+
+std::vector<std::pair<const char*, torch::optim::Optimizer*>> SacAgent::Optimizers() {
+  return {{"actor_optimizer", actor_optimizer_.get()}, {"critic_optimizer", critic_optimizer_.get()},
+          {"alpha_optimizer", alpha_optimizer_.get()}};
+}
+
+void SacAgent::Save(torch::serialize::OutputArchive& archive) {
+  for (const auto& [name, module] : Modules()) {
+    torch::serialize::OutputArchive sub;
+    module->save(sub);
+    archive.write(name, sub);
+  }
+  for (const auto& [name, optimizer] : Optimizers()) {
+    torch::serialize::OutputArchive sub;
+    optimizer->save(sub);
+    archive.write(name, sub);
+  }
+  archive.write("log_alpha", log_alpha_.detach().clone());
+  archive.write("generator_state", generator_.get_state());
+}
+
+void SacAgent::Load(torch::serialize::InputArchive& archive) {
+  for (const auto& [name, module] : Modules()) {
+    torch::serialize::InputArchive sub;
+    archive.read(name, sub);
+    module->load(sub);
+  }
+  for (const auto& [name, optimizer] : Optimizers()) {
+    torch::serialize::InputArchive sub;
+    archive.read(name, sub);
+    optimizer->load(sub);
+  }
+  torch::Tensor log_alpha;
+  archive.read("log_alpha", log_alpha);
+  {
+    torch::NoGradGuard no_grad;
+    log_alpha_.copy_(log_alpha);
+  }
+  torch::Tensor state;
+  archive.read("generator_state", state);
+  generator_.set_state(state);
+}
+
+Status WritePolicyFile(const std::filesystem::path& path, SacAgent& agent, const std::string& metadata_json) {
+  std::error_code error;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), error);
+  const std::filesystem::path temporary = TemporarySibling(path);
+  try {
+    torch::serialize::OutputArchive archive;
+    archive.write("format", c10::IValue(std::string(kPolicyFormat)));
+    archive.write("format_version", c10::IValue(static_cast<int64_t>(kPolicyFormatVersion)));
+    archive.write("network", c10::IValue(agent.config().network.ToJson()));
+    archive.write("metadata", c10::IValue(metadata_json));
+    torch::serialize::OutputArchive actor;
+    agent.actor()->save(actor);
+    archive.write("actor", actor);
+    archive.save_to(temporary.string());
+  } catch (const std::exception& e) {
+    std::filesystem::remove(temporary, error);
+    return Status::Error(path.string() + ": cannot write the policy (" + std::string(e.what()).substr(0, 200) + ")");
+  }
+  return CommitTemporary(temporary, path);
+}
+
+}  // namespace carrot::learn

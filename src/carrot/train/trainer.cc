@@ -1,0 +1,421 @@
+#include "carrot/train/trainer.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <deque>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "carrot/core/atomic_file.h"
+#include "carrot/core/version.h"
+#include "carrot/data/demonstrations.h"
+#include "carrot/learn/replay.h"
+#include "carrot/learn/sac.h"
+#include "carrot/learn/squashed_gaussian.h"
+#include "carrot/mpc/lmpc.h"
+#include "carrot/sim/lip_walker.h"
+#include "carrot/sim/navigation_env.h"
+#include "carrot/world/generator.h"
+#include "carrot/world/scenario_io.h"
+
+namespace carrot::train {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kCheckpointFormat = "carrot-checkpoint";
+constexpr int64_t kCheckpointVersion = 1;
+constexpr int kWindow = 100;  // episodes in the moving success rate
+
+// Everything a run carries from one episode to the next.
+struct RunState {
+  int64_t episode = 0;
+  int64_t env_steps = 0;
+  int64_t updates = 0;
+  double update_credit = 0.0;
+  std::deque<int> recent_success;   // 1/0 for the last kWindow episodes
+  std::deque<double> recent_reward;
+};
+
+Status SaveCheckpoint(const fs::path& path, const std::string& config, const RunState& state, learn::SacAgent& agent,
+                      const learn::ReplayBuffer& buffer, const DeterministicRng& rng) {
+  const fs::path temporary = TemporarySibling(path);
+  try {
+    torch::serialize::OutputArchive archive;
+    archive.write("format", c10::IValue(std::string(kCheckpointFormat)));
+    archive.write("format_version", c10::IValue(kCheckpointVersion));
+    archive.write("config", c10::IValue(config));
+    archive.write("episode", c10::IValue(state.episode));
+    archive.write("env_steps", c10::IValue(state.env_steps));
+    archive.write("updates", c10::IValue(state.updates));
+    archive.write("update_credit", c10::IValue(state.update_credit));
+    archive.write("rng", c10::IValue(rng.SaveState()));
+    std::vector<int64_t> success(state.recent_success.begin(), state.recent_success.end());
+    std::vector<double> reward(state.recent_reward.begin(), state.recent_reward.end());
+    archive.write("recent_success", torch::tensor(success, torch::kInt64));
+    archive.write("recent_reward", torch::tensor(reward, torch::kFloat64));
+    torch::serialize::OutputArchive sac;
+    agent.Save(sac);
+    archive.write("sac", sac);
+
+    const auto entries = buffer.Entries();
+    const int64_t n = static_cast<int64_t>(entries.size());
+    torch::Tensor scenario = torch::empty({n}, torch::kInt32), terminal = torch::empty({n}, torch::kUInt8);
+    torch::Tensor scalars = torch::empty({n, kScalarCount}, torch::kFloat64);
+    torch::Tensor next = torch::empty({n, kScalarCount}, torch::kFloat64);
+    torch::Tensor action = torch::empty({n, 2}, torch::kFloat32), reward_t = torch::empty({n}, torch::kFloat32);
+    for (int64_t i = 0; i < n; ++i) {
+      const auto& e = entries[i];
+      scenario[i] = e.scenario;
+      terminal[i] = e.terminal;
+      std::copy(e.scalars.begin(), e.scalars.end(), scalars.data_ptr<double>() + i * kScalarCount);
+      std::copy(e.next_scalars.begin(), e.next_scalars.end(), next.data_ptr<double>() + i * kScalarCount);
+      action.data_ptr<float>()[2 * i] = e.action[0];
+      action.data_ptr<float>()[2 * i + 1] = e.action[1];
+      reward_t.data_ptr<float>()[i] = e.reward;
+    }
+    archive.write("buffer_added", c10::IValue(buffer.added()));
+    archive.write("buffer_scenario", scenario);
+    archive.write("buffer_terminal", terminal);
+    archive.write("buffer_scalars", scalars);
+    archive.write("buffer_next_scalars", next);
+    archive.write("buffer_action", action);
+    archive.write("buffer_reward", reward_t);
+    archive.save_to(temporary.string());
+  } catch (const std::exception& e) {
+    std::error_code error;
+    fs::remove(temporary, error);
+    return Status::Error(path.string() + ": cannot write the checkpoint (" + std::string(e.what()).substr(0, 200) + ")");
+  }
+  return CommitTemporary(temporary, path);
+}
+
+// Names the first setting that differs between two config JSON objects.
+std::string FirstDifference(const std::string& saved, const std::string& current) {
+  const auto a = nlohmann::json::parse(saved), b = nlohmann::json::parse(current);
+  for (auto it = b.begin(); it != b.end(); ++it) {
+    if (!a.contains(it.key())) return it.key() + " (missing in the checkpoint)";
+    if (a[it.key()] != it.value()) return it.key() + " (checkpoint " + a[it.key()].dump() + ", now " + it.value().dump() + ")";
+  }
+  for (auto it = a.begin(); it != a.end(); ++it) {
+    if (!b.contains(it.key())) return it.key() + " (only in the checkpoint)";
+  }
+  return "";
+}
+
+Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState* state, learn::SacAgent& agent,
+                      learn::ReplayBuffer* buffer, DeterministicRng* rng) {
+  const std::string name = path.string();
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(name);
+    c10::IValue format, version, saved_config, value;
+    if (!archive.try_read("format", format) || !format.isString() || format.toStringRef() != kCheckpointFormat) {
+      return Status::Error(name + ": not a carrot checkpoint");
+    }
+    if (!archive.try_read("format_version", version) || version.toInt() != kCheckpointVersion) {
+      return Status::Error(name + ": unsupported checkpoint version");
+    }
+    archive.read("config", saved_config);
+    const std::string difference = FirstDifference(saved_config.toStringRef(), config);
+    if (!difference.empty()) {
+      return Status::Error(name + ": checkpoint does not match this run's settings: " + difference);
+    }
+    archive.read("episode", value);
+    state->episode = value.toInt();
+    archive.read("env_steps", value);
+    state->env_steps = value.toInt();
+    archive.read("updates", value);
+    state->updates = value.toInt();
+    archive.read("update_credit", value);
+    state->update_credit = value.toDouble();
+    archive.read("rng", value);
+    if (!rng->LoadState(value.toStringRef())) return Status::Error(name + ": corrupt RNG state");
+    torch::Tensor success, reward;
+    archive.read("recent_success", success);
+    archive.read("recent_reward", reward);
+    state->recent_success.clear();
+    state->recent_reward.clear();
+    for (int64_t i = 0; i < success.numel(); ++i) state->recent_success.push_back(static_cast<int>(success[i].item<int64_t>()));
+    for (int64_t i = 0; i < reward.numel(); ++i) state->recent_reward.push_back(reward[i].item<double>());
+    torch::serialize::InputArchive sac;
+    archive.read("sac", sac);
+    agent.Load(sac);
+
+    torch::Tensor scenario, terminal, scalars, next, action, reward_t;
+    archive.read("buffer_added", value);
+    const int64_t added = value.toInt();
+    archive.read("buffer_scenario", scenario);
+    archive.read("buffer_terminal", terminal);
+    archive.read("buffer_scalars", scalars);
+    archive.read("buffer_next_scalars", next);
+    archive.read("buffer_action", action);
+    archive.read("buffer_reward", reward_t);
+    const int64_t n = scenario.numel();
+    if (terminal.numel() != n || scalars.numel() != n * kScalarCount || next.numel() != n * kScalarCount ||
+        action.numel() != 2 * n || reward_t.numel() != n) {
+      return Status::Error(name + ": corrupt replay buffer (inconsistent lengths)");
+    }
+    std::vector<learn::OnlineTransition> entries(static_cast<std::size_t>(n));
+    for (int64_t i = 0; i < n; ++i) {
+      auto& e = entries[i];
+      e.scenario = scenario.data_ptr<int32_t>()[i];
+      e.terminal = terminal.data_ptr<uint8_t>()[i];
+      std::copy_n(scalars.data_ptr<double>() + i * kScalarCount, kScalarCount, e.scalars.begin());
+      std::copy_n(next.data_ptr<double>() + i * kScalarCount, kScalarCount, e.next_scalars.begin());
+      e.action = {action.data_ptr<float>()[2 * i], action.data_ptr<float>()[2 * i + 1]};
+      e.reward = reward_t.data_ptr<float>()[i];
+    }
+    buffer->Restore(entries, added);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    return Status::Error(name + ": corrupt or unreadable checkpoint (" + what.substr(0, what.find('\n')) + ")");
+  }
+  return Status::Ok();
+}
+
+// Keeps the lines of a JSON-lines log whose `key` is below `limit` (a resumed run rewrites
+// what the killed run logged after its last checkpoint).
+Status TruncateLog(const fs::path& path, const std::string& key, int64_t limit) {
+  if (!fs::exists(path)) return Status::Ok();
+  std::ifstream in(path);
+  std::string kept, line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    try {
+      if (nlohmann::json::parse(line).at(key).get<int64_t>() < limit) kept += line + "\n";
+    } catch (const std::exception&) {
+      break;  // a line cut by the kill: drop it and what follows
+    }
+  }
+  return WriteFileAtomically(path, kept);
+}
+
+}  // namespace
+
+std::string TrainOptions::ToJson() const {
+  nlohmann::json json;
+  json["algo"] = algo;
+  json["episodes"] = episodes;
+  json["seed"] = seed;
+  json["suite"] = suite;
+  json["rho_start"] = rho_start;
+  json["rho_end"] = rho_end;
+  json["rho_decay_fraction"] = rho_decay_fraction;
+  json["replay_capacity"] = replay_capacity;
+  json["batch"] = batch;
+  json["updates_per_step"] = updates_per_step;
+  json["random_steps"] = random_steps;
+  json["max_steps"] = max_steps;
+  json["sac"] = nlohmann::json::parse(sac.ToJson());
+  json["demos"] = demos.filename().string();
+  return json.dump();
+}
+
+double DemoFraction(int episode, const TrainOptions& options) {
+  if (options.algo != "sac-demo") return 0.0;
+  const double horizon = options.rho_decay_fraction * options.episodes;
+  if (horizon <= 0.0) return options.rho_end;
+  const double t = std::min(1.0, episode / horizon);
+  return options.rho_start + t * (options.rho_end - options.rho_start);
+}
+
+Status Train(const TrainOptions& options, const TrainCallback& progress) {
+  if (options.algo != "sac-demo" && options.algo != "sac") {
+    return Status::Error("train: --algo '" + options.algo + "' is not built yet (available: sac-demo, sac)");
+  }
+  if (options.out.empty()) return Status::Error("train: --out is required");
+  if (options.episodes < 1) return Status::Error("train: --episodes must be at least 1");
+  if (options.batch < 1 || options.replay_capacity < options.batch) {
+    return Status::Error("train: the replay capacity must hold at least one batch");
+  }
+  auto scenarios = LoadSuite(options.suite);
+  if (!scenarios.ok()) return scenarios.status();
+
+  std::unique_ptr<DemoDataset> demos;
+  if (options.algo == "sac-demo") {
+    if (options.demos.empty()) return Status::Error("train: --algo sac-demo needs --demos FILE (make one with carrot collect)");
+    auto read = ReadDemonstrations(options.demos);
+    if (!read.ok()) return read.status();
+    demos = std::make_unique<DemoDataset>(std::move(read).value());
+    if (demos->size() == 0) return Status::Error(options.demos.string() + ": no transitions");
+  }
+
+  const fs::path checkpoint = options.out / "checkpoint.pt";
+  if (!options.resume && fs::exists(checkpoint)) {
+    return Status::Error(checkpoint.string() + " exists: pass --resume to continue it, or choose another --out");
+  }
+  if (options.resume && !fs::exists(checkpoint)) {
+    return Status::Error(checkpoint.string() + ": nothing to resume");
+  }
+  std::error_code error;
+  fs::create_directories(options.out, error);
+  if (error) return Status::Error(options.out.string() + ": cannot create (" + error.message() + ")");
+
+  torch::set_num_threads(std::max(1, options.threads));
+  const std::string config = options.ToJson();
+  learn::SacAgent agent(options.sac, options.seed);
+  learn::ReplayBuffer buffer(options.replay_capacity);
+  DeterministicRng rng(MixSeed(options.seed, 0x5ac));
+  RunState state;
+  const fs::path episodes_log = options.out / "episodes.jsonl", losses_log = options.out / "losses.jsonl";
+  if (options.resume) {
+    if (Status loaded = LoadCheckpoint(checkpoint, config, &state, agent, &buffer, &rng); !loaded.ok()) return loaded;
+    if (Status s = TruncateLog(episodes_log, "episode", state.episode); !s.ok()) return s;
+    if (Status s = TruncateLog(losses_log, "update", state.updates + 1); !s.ok()) return s;
+  } else {
+    for (const fs::path& log : {episodes_log, losses_log}) fs::remove(log, error);
+  }
+  {
+    nlohmann::json full = nlohmann::json::parse(config);
+    full["carrot_version"] = kVersion;
+    full["demos_path"] = options.demos.string();
+    full["checkpoint_every"] = options.checkpoint_every;
+    full["threads"] = options.threads;
+    if (Status s = WriteFileAtomically(options.out / "config.json", full.dump(2)); !s.ok()) return s;
+  }
+  std::ofstream episode_out(episodes_log, std::ios::app), loss_out(losses_log, std::ios::app);
+
+  Lmpc lmpc;
+  LipWalker walker;
+  EpisodeParams episode_params;
+  episode_params.max_steps = options.max_steps;
+  NavigationEnv env(lmpc, walker, episode_params);
+  const int random_steps = options.random_steps;
+
+  const auto started = Clock::now();
+  const int64_t first_episode = state.episode;
+  const int64_t first_steps = state.env_steps, first_updates = state.updates;
+  learn::SacLosses sum{};
+  int summed = 0;
+
+  auto write_policy = [&]() {
+    nlohmann::json meta;
+    meta["algo"] = options.algo;
+    meta["episodes"] = state.episode;
+    meta["env_steps"] = state.env_steps;
+    meta["updates"] = state.updates;
+    meta["seed"] = options.seed;
+    meta["carrot_version"] = kVersion;
+    return learn::WritePolicyFile(options.out / "policy.pt", agent, meta.dump());
+  };
+
+  while (state.episode < options.episodes) {
+    const int index = rng.UniformInt(0, static_cast<int>(scenarios->size()) - 1);
+    const uint64_t episode_seed = MixSeed(options.seed, static_cast<uint64_t>(state.episode));
+    const double rho = DemoFraction(static_cast<int>(state.episode), options);
+    Observation observation = env.Reset((*scenarios)[index], episode_seed);
+    while (!env.done()) {
+      std::array<float, 2> a;
+      if (state.env_steps < random_steps) {
+        a = {static_cast<float>(rng.Uniform(-1.0, 1.0)), static_cast<float>(rng.Uniform(-1.0, 1.0))};
+      } else {
+        a = agent.Act(learn::GridTensor(observation.grid), learn::ScalarTensor(observation.scalars), false);
+      }
+      const StepResult& result = env.Step(learn::ActionFromNormalised(a[0], a[1]));
+      learn::OnlineTransition t;
+      t.scenario = index;
+      t.scalars = observation.scalars;
+      t.next_scalars = env.observation().scalars;
+      t.action = a;
+      t.reward = static_cast<float>(result.reward.total);
+      t.terminal = result.terminated ? 1 : 0;
+      buffer.Add(t);
+      observation = env.observation();
+      ++state.env_steps;
+
+      state.update_credit += options.updates_per_step;
+      const int available = buffer.size() + (demos ? demos->size() : 0);
+      while (state.update_credit >= 1.0 && available >= options.batch) {
+        state.update_credit -= 1.0;
+        const learn::Batch batch = learn::SampleBatch(buffer, demos.get(), rho, options.batch, *scenarios, rng);
+        const learn::SacLosses l = agent.Update(batch);
+        ++state.updates;
+        sum.critic += l.critic;
+        sum.actor += l.actor;
+        sum.alpha_loss += l.alpha_loss;
+        sum.q_mean += l.q_mean;
+        sum.log_prob += l.log_prob;
+        ++summed;
+        if (state.updates % options.log_every_updates == 0) {
+          nlohmann::json line;
+          line["update"] = state.updates;
+          line["episode"] = state.episode;
+          line["critic_loss"] = sum.critic / summed;
+          line["actor_loss"] = sum.actor / summed;
+          line["alpha_loss"] = sum.alpha_loss / summed;
+          line["alpha"] = l.alpha;
+          line["q_mean"] = sum.q_mean / summed;
+          line["log_prob"] = sum.log_prob / summed;
+          line["rho"] = rho;
+          line["demo_rows"] = batch.demonstrations;
+          loss_out << line.dump() << "\n";
+          sum = {};
+          summed = 0;
+        }
+      }
+      if (state.update_credit >= 1.0) state.update_credit = 1.0;  // no backlog while the buffer fills
+    }
+
+    const EpisodeResult& r = env.result();
+    state.recent_success.push_back(r.outcome == Outcome::kSuccess ? 1 : 0);
+    state.recent_reward.push_back(r.reward);
+    if (static_cast<int>(state.recent_success.size()) > kWindow) state.recent_success.pop_front();
+    if (static_cast<int>(state.recent_reward.size()) > kWindow) state.recent_reward.pop_front();
+    double success_rate = 0.0, mean_reward = 0.0;
+    for (int s : state.recent_success) success_rate += s;
+    for (double v : state.recent_reward) mean_reward += v;
+    success_rate /= state.recent_success.size();
+    mean_reward /= state.recent_reward.size();
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+
+    nlohmann::json line;
+    line["episode"] = state.episode;
+    line["scenario"] = (*scenarios)[index].name;
+    line["seed"] = episode_seed;
+    line["outcome"] = OutcomeName(r.outcome);
+    line["steps"] = r.steps;
+    line["time_s"] = r.time_s;
+    line["reward"] = r.reward;
+    line["success_rate_100"] = success_rate;
+    line["mean_reward_100"] = mean_reward;
+    line["rho"] = rho;
+    line["env_steps"] = state.env_steps;
+    line["updates"] = state.updates;
+    line["alpha"] = agent.alpha();
+    line["wall_s"] = elapsed;
+    episode_out << line.dump() << "\n";
+    ++state.episode;
+
+    const bool stopping = options.stop_after > 0 && state.episode - first_episode >= options.stop_after;
+    if (state.episode % options.checkpoint_every == 0 || state.episode == options.episodes || stopping) {
+      episode_out.flush();
+      loss_out.flush();
+      if (Status s = SaveCheckpoint(checkpoint, config, state, agent, buffer, rng); !s.ok()) return s;
+      if (Status s = write_policy(); !s.ok()) return s;
+    }
+    if (progress) {
+      TrainProgress p;
+      p.episode = static_cast<int>(state.episode);
+      p.episodes = options.episodes;
+      p.reward = r.reward;
+      p.mean_reward = mean_reward;
+      p.success_rate = success_rate;
+      p.rho = rho;
+      p.env_steps = state.env_steps;
+      p.updates = state.updates;
+      p.env_steps_per_second = elapsed > 0 ? (state.env_steps - first_steps) / elapsed : 0.0;
+      p.updates_per_second = elapsed > 0 ? (state.updates - first_updates) / elapsed : 0.0;
+      const double done = static_cast<double>(state.episode - first_episode);
+      p.eta_seconds = done > 0 ? elapsed / done * (options.episodes - state.episode) : 0.0;
+      progress(p);
+    }
+    if (stopping) break;
+  }
+  return Status::Ok();
+}
+
+}  // namespace carrot::train

@@ -1,0 +1,70 @@
+#pragma once
+// `carrot train --algo sac-demo|sac` (SPEC 10): Soft Actor-Critic on the navigation env, with each
+// batch drawing a fraction rho of demonstrations (sac-demo) or none (sac). LibTorch stays behind
+// this header.
+//
+// Run folder (--out):
+//   checkpoint.pt   networks, optimisers, entropy coefficient, replay buffer, RNG states and
+//                   counters; written atomically every `checkpoint_every` episodes; --resume
+//                   continues from it to the same schedule
+//   policy.pt       the actor as a policy file (carrot run --planner policy --policy FILE)
+//   config.json     every setting of the run
+//   episodes.jsonl  one JSON object per episode
+//   losses.jsonl    mean losses every `log_every_updates` updates
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "carrot/core/status.h"
+#include "carrot/learn/config.h"
+
+namespace carrot::train {
+
+struct TrainOptions {
+  std::string algo = "sac-demo";        // sac-demo | sac
+  std::filesystem::path out;
+  std::filesystem::path demos;          // demonstration file (sac-demo)
+  int episodes = 10000;                 // SPEC 10
+  bool resume = false;
+  uint64_t seed = 1;
+  std::string suite = "train";          // train, unseen, or a scenario file / folder
+  double rho_start = 0.8;               // SPEC 10: demonstration share early in training ...
+  double rho_end = 0.0;                 // ... decaying to this ...
+  double rho_decay_fraction = 0.5;      // ... linearly over this share of the episodes (ours)
+  int replay_capacity = 100000;         // SPEC 10
+  int batch = 64;                       // SPEC 10
+  double updates_per_step = 0.25;       // gradient updates per env step (ours; see docs/training.md)
+  int random_steps = 0;                 // uniform random actions first (default: 0 with demos, 2000 without)
+  int checkpoint_every = 100;           // episodes
+  int log_every_updates = 100;
+  int max_steps = 150;                  // T_max
+  int threads = 1;                      // LibTorch intra-op threads (1 is fastest for these sizes)
+  int stop_after = 0;                   // > 0: checkpoint and return after this many episodes in this call
+  bool quiet = false;
+  learn::SacConfig sac;
+
+  std::string ToJson() const;           // the settings that must match on --resume
+};
+
+// Demonstration share of the batch at `episode`.
+double DemoFraction(int episode, const TrainOptions& options);
+
+struct TrainProgress {
+  int episode = 0;            // episodes finished
+  int episodes = 0;
+  double reward = 0.0;        // of the last episode
+  double mean_reward = 0.0;   // over the last 100
+  double success_rate = 0.0;  // over the last 100
+  double rho = 0.0;
+  double env_steps_per_second = 0.0;
+  double updates_per_second = 0.0;
+  double eta_seconds = 0.0;
+  long long env_steps = 0;
+  long long updates = 0;
+};
+using TrainCallback = std::function<void(const TrainProgress&)>;
+
+// Runs (or resumes) a training; returns when `options.episodes` are done.
+Status Train(const TrainOptions& options, const TrainCallback& progress = nullptr);
+
+}  // namespace carrot::train

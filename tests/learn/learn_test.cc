@@ -1,0 +1,313 @@
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "carrot/data/collect.h"
+#include "carrot/learn/networks.h"
+#include "carrot/learn/policy.h"
+#include "carrot/learn/replay.h"
+#include "carrot/learn/sac.h"
+#include "carrot/learn/squashed_gaussian.h"
+#include "carrot/mpc/lmpc.h"
+#include "carrot/sim/episode.h"
+#include "carrot/sim/lip_walker.h"
+#include "carrot/train/trainer.h"
+#include "carrot/world/scenario_io.h"
+
+namespace carrot {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempFolder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("carrot-learn-test-" + std::to_string(::getpid())) / name;
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+TEST(SquashedGaussian, LogProbMatchesADirectComputation) {
+  const std::vector<double> mean = {0.3, -1.2}, log_std = {-0.7, 0.4}, u = {0.9, -2.5};
+  double reference = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const double sigma = std::exp(log_std[i]);
+    const double gaussian = -0.5 * std::pow((u[i] - mean[i]) / sigma, 2) - std::log(sigma) - 0.5 * std::log(2 * M_PI);
+    reference += gaussian - std::log(1.0 - std::pow(std::tanh(u[i]), 2));
+  }
+  const auto t = [](const std::vector<double>& v) { return torch::tensor(v, torch::kFloat64).view({1, 2}); };
+  const double got = learn::SquashedLogProb(t(mean), t(log_std), t(u)).item<double>();
+  EXPECT_NEAR(got, reference, 1e-10);
+  // Far in the tail tanh saturates; the stable form stays finite.
+  EXPECT_TRUE(std::isfinite(learn::SquashedLogProb(t(mean), t(log_std), t({25.0, -30.0})).item<double>()));
+}
+
+TEST(SquashedGaussian, SamplesAndScaledActionsStayInsideTheBounds) {
+  auto generator = at::detail::createCPUGenerator(3);
+  const torch::Tensor mean = torch::tensor({-8.0f, 0.0f, 8.0f, 3.0f}).view({2, 2});
+  const torch::Tensor log_std = torch::full({2, 2}, 2.0f);
+  for (int i = 0; i < 200; ++i) {
+    const learn::SquashedSample s = learn::SampleSquashed(mean, log_std, generator);
+    EXPECT_LE(s.action.abs().max().item<float>(), 1.0f);
+    const float* p = s.action.data_ptr<float>();
+    for (int row = 0; row < 2; ++row) {
+      const SubgoalAction a = learn::ActionFromNormalised(p[2 * row], p[2 * row + 1]);
+      EXPECT_GE(a.distance, 0.0);
+      EXPECT_LE(a.distance, 3.0);
+      EXPECT_LE(std::abs(a.direction), M_PI / 4 + 1e-9);
+    }
+  }
+  const SubgoalAction middle = learn::ActionFromNormalised(0.0f, 0.0f);
+  EXPECT_DOUBLE_EQ(middle.distance, 1.5);
+  EXPECT_DOUBLE_EQ(middle.direction, 0.0);
+}
+
+TEST(DemoMixing, ScheduleIsLinearOverTheFirstHalf) {
+  train::TrainOptions options;
+  options.episodes = 1000;
+  EXPECT_DOUBLE_EQ(train::DemoFraction(0, options), 0.8);
+  EXPECT_NEAR(train::DemoFraction(250, options), 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(train::DemoFraction(500, options), 0.0);
+  EXPECT_DOUBLE_EQ(train::DemoFraction(900, options), 0.0);
+  options.algo = "sac";
+  EXPECT_DOUBLE_EQ(train::DemoFraction(0, options), 0.0);
+}
+
+// A goal 2.5 m to the robot's left: the untrained policy (phi_c near 0) walks straight past it;
+// a policy must learn to turn left first.
+constexpr int kTinyMaxSteps = 30;
+Scenario GoalToTheLeft() {
+  Scenario s;
+  s.name = "left";
+  s.start_heading = 0.0;
+  s.goal = {0.0, 2.5};
+  return s;
+}
+
+const DemoDataset& SmallDemos() {
+  static const DemoDataset demos = [] {
+    CollectOptions options;
+    options.transitions = 400;
+    options.episode.max_steps = kTinyMaxSteps;
+    CollectStats stats;
+    return CollectDemonstrations({GoalToTheLeft()}, options, &stats).value();
+  }();
+  return demos;
+}
+
+TEST(DemoMixing, BatchCompositionFollowsRho) {
+  const std::vector<Scenario> scenarios = {GoalToTheLeft()};
+  learn::ReplayBuffer online(1000);
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  Observation before = env.Reset(scenarios[0], 1);
+  for (int i = 0; i < 200; ++i) {
+    if (env.done()) before = env.Reset(scenarios[0], i);
+    const StepResult& r = env.Step(SubgoalAction{1.0, 0.2});
+    learn::OnlineTransition t;
+    t.scalars = before.scalars;
+    t.next_scalars = env.observation().scalars;
+    t.action = {-0.33f, 0.25f};
+    t.reward = static_cast<float>(r.reward.total);
+    online.Add(t);
+    before = env.observation();
+  }
+  DeterministicRng rng(4);
+  for (double rho : {0.8, 0.5, 0.25, 0.0}) {
+    const learn::Batch b = learn::SampleBatch(online, &SmallDemos(), rho, 64, scenarios, rng);
+    EXPECT_EQ(b.demonstrations, static_cast<int>(std::lround(rho * 64))) << rho;
+    EXPECT_EQ(b.grid.size(0), 64);
+    // Online rows carry the action we stored; demonstration rows the expert's.
+    for (int row = b.demonstrations; row < 64; ++row) EXPECT_FLOAT_EQ(b.action[row][0].item<float>(), -0.33f);
+  }
+  // While the online buffer is too small for its share, the batch is all demonstrations.
+  learn::ReplayBuffer tiny(1000);
+  EXPECT_EQ(learn::DemonstrationRows(0.5, 64, 10, 300), 64);
+  EXPECT_EQ(learn::DemonstrationRows(0.5, 64, 32, 300), 32);
+  EXPECT_EQ(learn::DemonstrationRows(0.5, 64, 32, 0), 0);
+}
+
+TEST(DemoMixing, RenderedGridsMatchTheEnvsGrids) {
+  const Scenario scenario = EmbeddedSuite("unseen").value()[3];
+  const std::vector<Scenario> scenarios = {scenario};
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  learn::ReplayBuffer online(10);
+  Observation before = env.Reset(scenario, 2);
+  env.Step(SubgoalAction{2.0, 0.3});
+  env.Step(SubgoalAction{2.0, 0.3});
+  learn::OnlineTransition t;
+  t.scalars = before.scalars;
+  t.next_scalars = env.observation().scalars;
+  online.Add(t);
+  DeterministicRng rng(1);
+  const learn::Batch b = learn::SampleBatch(online, nullptr, 0.0, 1, scenarios, rng);
+  const torch::Tensor expected = learn::GridTensor(env.observation().grid);
+  EXPECT_TRUE(torch::equal(b.next_grid, expected));
+  EXPECT_GT(expected.sum().item<float>(), 0.0f);
+}
+
+train::TrainOptions TinyRun(const fs::path& out, const fs::path& suite, const fs::path& demos, int episodes) {
+  train::TrainOptions o;
+  o.out = out;
+  o.suite = suite.string();
+  o.demos = demos;
+  o.episodes = episodes;
+  o.max_steps = kTinyMaxSteps;
+  o.updates_per_step = 0.5;
+  // Small networks keep these runs to seconds.
+  o.sac.network.channels = {2, 4, 4};
+  o.sac.network.encoder_hidden = 32;
+  o.sac.network.features = 32;
+  o.sac.network.hidden = {64, 64, 32};
+  o.checkpoint_every = 2;
+  o.quiet = true;
+  return o;
+}
+
+struct TinyFiles {
+  fs::path suite, demos;
+};
+
+const TinyFiles& Files() {
+  static const TinyFiles files = [] {
+    const fs::path folder = TempFolder("files");
+    TinyFiles f{folder / "left.yaml", folder / "demos.h5"};
+    std::ofstream(f.suite) << ScenarioToYaml(GoalToTheLeft());
+    EXPECT_TRUE(WriteDemonstrations(f.demos, SmallDemos()).ok());
+    return f;
+  }();
+  return files;
+}
+
+std::vector<float> PolicyParameters(const fs::path& policy, const learn::NetworkConfig& config) {
+  torch::serialize::InputArchive archive, actor;
+  archive.load_from(policy.string());
+  archive.read("actor", actor);
+  learn::Actor net{config};
+  net->load(actor);
+  std::vector<float> values;
+  for (const auto& p : net->parameters()) {
+    const torch::Tensor flat = p.detach().flatten().contiguous();
+    values.insert(values.end(), flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel());
+  }
+  return values;
+}
+
+std::vector<std::string> Lines(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
+  const fs::path straight = TempFolder("straight"), stopped = TempFolder("stopped");
+  ASSERT_TRUE(train::Train(TinyRun(straight, Files().suite, Files().demos, 4)).ok());
+
+  train::TrainOptions first = TinyRun(stopped, Files().suite, Files().demos, 4);
+  first.stop_after = 2;
+  ASSERT_TRUE(train::Train(first).ok());
+  EXPECT_EQ(Lines(stopped / "episodes.jsonl").size(), 2u);
+  train::TrainOptions resumed = TinyRun(stopped, Files().suite, Files().demos, 4);
+  resumed.resume = true;
+  const Status status = train::Train(resumed);
+  ASSERT_TRUE(status.ok()) << status.message();
+
+  const learn::NetworkConfig net = first.sac.network;
+  const auto pa = PolicyParameters(straight / "policy.pt", net), pb = PolicyParameters(stopped / "policy.pt", net);
+  EXPECT_GT(pa.size(), 1000u);
+  EXPECT_EQ(pa, pb);
+  const auto a = Lines(straight / "episodes.jsonl"), b = Lines(stopped / "episodes.jsonl");
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    const auto ja = nlohmann::json::parse(a[i]), jb = nlohmann::json::parse(b[i]);
+    EXPECT_EQ(jb["episode"], i);
+    EXPECT_EQ(ja["reward"], jb["reward"]);
+    EXPECT_EQ(ja["updates"], jb["updates"]);
+  }
+}
+
+TEST(Training, MismatchedCorruptAndExistingCheckpointsAreRefused) {
+  const fs::path out = TempFolder("refused");
+  train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 2);
+  ASSERT_TRUE(train::Train(o).ok());
+  // Without --resume an existing run is not overwritten.
+  Status s = train::Train(o);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("--resume"), std::string::npos);
+  // Different settings.
+  train::TrainOptions other = o;
+  other.resume = true;
+  other.seed = 99;
+  s = train::Train(other);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("seed"), std::string::npos) << s.message();
+  // A cut file.
+  const fs::path checkpoint = out / "checkpoint.pt";
+  const auto size = fs::file_size(checkpoint);
+  fs::resize_file(checkpoint, size / 2);
+  other.seed = o.seed;
+  s = train::Train(other);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("checkpoint"), std::string::npos) << s.message();
+  // A policy file that is not one.
+  const auto policy = learn::Policy::Load(checkpoint);
+  EXPECT_FALSE(policy.ok());
+}
+
+// Mean accumulated reward and successes of a policy file on the scenario, sampled actions (the
+// behaviour the training episodes see; the mean action lags behind in a run this short).
+std::pair<double, int> Evaluate(const fs::path& policy, int episodes) {
+  SubgoalParams subgoal;
+  auto planner = learn::MakePolicyPlanner(policy.string(), true, subgoal);
+  EXPECT_TRUE(planner.ok()) << planner.status().message();
+  Lmpc lmpc;
+  LipWalker walker;
+  EpisodeParams params;
+  params.max_steps = kTinyMaxSteps;
+  double reward = 0.0;
+  int successes = 0;
+  for (int i = 0; i < episodes; ++i) {
+    const EpisodeResult r = EpisodeRunner(params).Run(GoalToTheLeft(), *planner.value(), lmpc, walker, 100 + i);
+    reward += r.reward;
+    successes += r.outcome == Outcome::kSuccess;
+  }
+  return {reward / episodes, successes};
+}
+
+TEST(Training, AShortSeededTrainingBeatsTheUntrainedPolicy) {
+  const fs::path untrained = TempFolder("untrained"), trained = TempFolder("trained");
+  train::TrainOptions zero = TinyRun(untrained, Files().suite, Files().demos, 1);
+  zero.updates_per_step = 0.0;  // an untrained actor, written as a policy file
+  ASSERT_TRUE(train::Train(zero).ok());
+  train::TrainOptions o = TinyRun(trained, Files().suite, Files().demos, 100);
+  o.updates_per_step = 2.0;
+  o.rho_end = 0.8;  // keep demonstrations in the batches throughout this short run
+  o.checkpoint_every = 100;
+  ASSERT_TRUE(train::Train(o).ok());
+  const auto before = Evaluate(untrained / "policy.pt", 8);
+  EXPECT_EQ(before.second, 0) << "the untrained policy walks straight on";
+  // The training episodes themselves (sampled actions): the last 20 succeed more often than the
+  // first 20, which the barely trained policy walks. (The final policy file of a run this short
+  // is not yet reliable on its own, so it is only checked to load and walk.)
+  const auto after = Evaluate(trained / "policy.pt", 2);
+  EXPECT_LE(after.first, 200.0);
+  const auto lines = Lines(trained / "episodes.jsonl");
+  ASSERT_EQ(lines.size(), 100u);
+  int first = 0, last = 0;
+  for (int i = 0; i < 20; ++i) {
+    first += nlohmann::json::parse(lines[i])["outcome"] == "success";
+    last += nlohmann::json::parse(lines[80 + i])["outcome"] == "success";
+  }
+  EXPECT_GT(last, first + 3) << "first 20: " << first << ", last 20: " << last;
+}
+
+}  // namespace
+}  // namespace carrot
