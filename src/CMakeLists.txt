@@ -63,7 +63,7 @@ add_library(carrot_learn STATIC
   carrot/learn/replay.cc
   carrot/learn/sac.cc
   carrot/learn/policy.cc)
-target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # LibTorch's headers trip GCC 12's -Wextra in many places.
 target_compile_options(carrot_learn PRIVATE -Wno-unused-parameter)
 

@@ -126,7 +126,7 @@ void AddRunCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   command->add_option("--planner", o->planner,
                       "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC), policy (a trained policy, --policy FILE)");
-  command->add_option("--policy", o->policy, "policy file for --planner policy (e.g. policies/sac-demo/policy.pt)");
+  command->add_option("--policy", o->policy, "policy file for --planner policy (default: the committed policies/sac-demo/policy.pt)");
   command->add_flag("--stochastic", o->stochastic, "policy: sample actions instead of the deterministic mean");
   auto* suite = command->add_option("--suite", o->suite, "train, unseen, or a scenario file / folder");
   auto* scenario = command->add_option("--scenario", o->scenario, "one scenario file");
@@ -158,7 +158,7 @@ void AddRunCommand(CLI::App& app) {
     request.trials = o->trials;
     request.seed = o->seed;
     request.threads = o->threads;
-    request.stack.policy_path = o->policy;
+    request.stack.policy_path = o->policy.empty() && o->planner == "policy" ? "policies/sac-demo/policy.pt" : o->policy;
     request.stack.stochastic = o->stochastic;
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     request.stack.rrt = o->rrt;

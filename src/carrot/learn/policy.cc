@@ -1,5 +1,6 @@
 #include "carrot/learn/policy.h"
 
+#include <dlfcn.h>
 #include <torch/torch.h>
 
 #include <nlohmann/json.hpp>
@@ -98,7 +99,13 @@ StatusOr<std::unique_ptr<SubgoalPlanner>> MakePolicyPlanner(const std::string& p
 }
 
 void SetTorchThreads(int threads) {
-  torch::set_num_threads(std::max(1, threads));
+  threads = std::max(1, threads);
+  torch::set_num_threads(threads);
+  // OpenBLAS (Debian's pthread build) keeps its own worker threads, which spin beside LibTorch's
+  // and doubled the time of an update on two cores. Its setter is looked up at run time, so
+  // carrot does not depend on which BLAS is installed.
+  using SetThreads = void (*)(int);
+  if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(threads);
 }
 
 }  // namespace carrot::learn

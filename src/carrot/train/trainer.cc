@@ -11,6 +11,7 @@
 #include "carrot/core/atomic_file.h"
 #include "carrot/core/version.h"
 #include "carrot/data/demonstrations.h"
+#include "carrot/learn/policy.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/sac.h"
 #include "carrot/learn/squashed_gaussian.h"
@@ -255,7 +256,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   fs::create_directories(options.out, error);
   if (error) return Status::Error(options.out.string() + ": cannot create (" + error.message() + ")");
 
-  torch::set_num_threads(std::max(1, options.threads));
+  learn::SetTorchThreads(options.threads);
   const std::string config = options.ToJson();
   learn::SacAgent agent(options.sac, options.seed);
   learn::ReplayBuffer buffer(options.replay_capacity);
