@@ -17,6 +17,7 @@ PACKAGES=(
   libopenblas0-pthread     # fast BLAS for Eigen users and LibTorch
   libhdf5-dev              # demonstration datasets (HDF5, C++ API)
   libtorch-dev             # the learned subgoal policy (LibTorch 1.13)
+  python3-matplotlib       # figures (scripts/plot_training.py)
 )
 
 missing=()
