@@ -52,6 +52,11 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   command->add_flag("--quiet", o->quiet, "no progress lines");
   command->callback([o, random_steps]() {
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
+    if (!o->quiet) {
+      std::fprintf(stderr, "carrot train: %s %s, %d episodes, updates per step %.2f, into %s\n",
+                   o->resume ? "resuming" : "starting", o->algo.c_str(), o->episodes, o->updates_per_step,
+                   o->out.string().c_str());
+    }
     int last = 0;
     const Status status = train::Train(*o, [&](const train::TrainProgress& p) {
       if (o->quiet || (p.episode - last < 10 && p.episode < p.episodes)) return;
