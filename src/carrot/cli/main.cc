@@ -9,8 +9,7 @@
 
 int main(int argc, char** argv) {
   // Keep freed memory in the process: big per-call buffers otherwise come from fresh mmap pages.
-  // 32 MiB is the largest mmap threshold glibc accepts on 64-bit (larger values are refused).
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
 
   CLI::App app{"carrot: humanoid navigation by dynamic subgoal pursuit (RL subgoals + linear LIP-MPC)"};
