@@ -158,7 +158,7 @@ void AddRunCommand(CLI::App& app) {
     request.trials = o->trials;
     request.seed = o->seed;
     request.threads = o->threads;
-    request.stack.policy_path = o->policy.empty() && o->planner == "policy" ? "policies/sac-demo/policy.pt" : o->policy;
+    request.stack.policy_path = o->policy.empty() && o->planner == "policy" ? learn::kDefaultPolicyPath : o->policy;
     request.stack.stochastic = o->stochastic;
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     request.stack.rrt = o->rrt;
@@ -202,7 +202,7 @@ void AddBenchCommand(CLI::App& app) {
   auto quick = std::make_shared<bool>(false);
   command->add_flag("--json", *json, "print one JSON object on stdout");
   command->add_flag("--quick", *quick, "fewer scenarios and samples (for smoke tests)");
-  auto policy = std::make_shared<std::string>("policies/sac-demo/policy.pt");
+  auto policy = std::make_shared<std::string>(learn::kDefaultPolicyPath);
   command->add_option("--policy", *policy, "policy file whose inference is timed (default: the committed SAC+demo policy)");
   command->callback([=]() {
     BenchOptions options;

@@ -35,9 +35,7 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   if (!controller.ok()) return controller.status();
   auto walker = MakeWalker("lip", options.stack);
   if (!walker.ok()) return walker.status();
-  SubgoalParams subgoal;
-  subgoal.horizon = options.stack.lmpc.horizon;
-  subgoal.step_duration = options.stack.lip.step_duration;
+  const SubgoalParams subgoal = SubgoalParamsFor(options.stack);
   NavigationEnv env(*controller.value(), *walker.value(), options.episode, options.reward, OccupancyGridParams{},
                     subgoal);
 

@@ -13,6 +13,8 @@ namespace carrot::learn {
 
 inline constexpr const char* kPolicyFormat = "carrot-policy";
 inline constexpr int kPolicyFormatVersion = 1;
+// The committed SAC+demo policy, relative to the repository root (default of run and bench).
+inline constexpr const char* kDefaultPolicyPath = "policies/sac-demo/policy.pt";
 
 class Policy {
  public:

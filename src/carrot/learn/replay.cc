@@ -38,18 +38,27 @@ int DemonstrationRows(double rho, int batch, int online_size, int demo_size) {
   return wanted;
 }
 
+namespace {
+
+// One network-input row: 0/1 cells as floats, scalars normalised (sim/navigation_env.h).
+void WriteCells(const uint8_t* cells, float* out) { std::copy(cells, cells + OccupancyGrid::kSize, out); }
+
+void WriteScalars(const std::array<double, kScalarCount>& scalars, float* out) {
+  const auto n = NormalisedScalars(scalars);
+  std::copy(n.begin(), n.end(), out);
+}
+
+}  // namespace
+
 torch::Tensor GridTensor(const OccupancyGrid& grid) {
   torch::Tensor t = torch::empty({1, 1, kGridSide, kGridSide});
-  float* out = t.data_ptr<float>();
-  const auto& cells = grid.cells();
-  for (int i = 0; i < OccupancyGrid::kSize; ++i) out[i] = cells[i];
+  WriteCells(grid.cells().data(), t.data_ptr<float>());
   return t;
 }
 
 torch::Tensor ScalarTensor(const std::array<double, kScalarCount>& scalars) {
   torch::Tensor t = torch::empty({1, static_cast<int64_t>(kScalarCount)});
-  const auto n = NormalisedScalars(scalars);
-  std::copy(n.begin(), n.end(), t.data_ptr<float>());
+  WriteScalars(scalars, t.data_ptr<float>());
   return t;
 }
 
@@ -78,28 +87,21 @@ Batch SampleBatch(const ReplayBuffer& online, const DemoDataset* demos, double r
   LocalMap map;
   auto render = [&](const Scenario& scenario, const std::array<double, kScalarCount>& s, float* out) {
     ComputeLocalMap(scenario.obstacles, {s[kPositionX], s[kPositionY]}, s[kHeading], grid_params, &map);
-    const auto& cells = map.grid.cells();
-    for (int i = 0; i < OccupancyGrid::kSize; ++i) out[i] = cells[i];
-  };
-  auto copy_scalars = [](const std::array<double, kScalarCount>& s, float* out) {
-    const auto n = NormalisedScalars(s);
-    std::copy(n.begin(), n.end(), out);
+    WriteCells(map.grid.cells().data(), out);
   };
   constexpr int kCells = OccupancyGrid::kSize;
   for (int row = 0; row < batch; ++row) {
     if (row < from_demos) {
       const int i = rng.UniformInt(0, demo_size - 1);
-      for (int c = 0; c < kCells; ++c) {
-        grid[row * kCells + c] = demos->grids[static_cast<std::size_t>(i) * kCells + c];
-        next_grid[row * kCells + c] = demos->next_grids[static_cast<std::size_t>(i) * kCells + c];
-      }
+      WriteCells(demos->grids.data() + static_cast<std::size_t>(i) * kCells, grid + row * kCells);
+      WriteCells(demos->next_grids.data() + static_cast<std::size_t>(i) * kCells, next_grid + row * kCells);
       std::array<double, kScalarCount> s{}, n{};
       for (int k = 0; k < kScalarCount; ++k) {
         s[k] = demos->scalars[i * kScalarCount + k];
         n[k] = demos->next_scalars[i * kScalarCount + k];
       }
-      copy_scalars(s, scalars + row * kScalarCount);
-      copy_scalars(n, next_scalars + row * kScalarCount);
+      WriteScalars(s, scalars + row * kScalarCount);
+      WriteScalars(n, next_scalars + row * kScalarCount);
       SubgoalAction a{demos->actions[2 * i], demos->actions[2 * i + 1]};
       const Eigen::Vector2d normalised = NormaliseAction(a, bounds);
       action[2 * row] = static_cast<float>(std::clamp(normalised.x(), -1.0, 1.0));
@@ -111,8 +113,8 @@ Batch SampleBatch(const ReplayBuffer& online, const DemoDataset* demos, double r
       const Scenario& scenario = scenarios[t.scenario];
       render(scenario, t.scalars, grid + row * kCells);
       render(scenario, t.next_scalars, next_grid + row * kCells);
-      copy_scalars(t.scalars, scalars + row * kScalarCount);
-      copy_scalars(t.next_scalars, next_scalars + row * kScalarCount);
+      WriteScalars(t.scalars, scalars + row * kScalarCount);
+      WriteScalars(t.next_scalars, next_scalars + row * kScalarCount);
       action[2 * row] = t.action[0];
       action[2 * row + 1] = t.action[1];
       reward[row] = t.reward;

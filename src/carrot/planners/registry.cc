@@ -14,29 +14,31 @@ std::string JoinNames(const std::vector<std::string>& names) {
 
 }  // namespace
 
+SubgoalParams SubgoalParamsFor(const StackOptions& options) {
+  SubgoalParams subgoal;
+  subgoal.horizon = options.lmpc.horizon;
+  subgoal.step_duration = options.lip.step_duration;
+  return subgoal;
+}
+
 std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc", "policy"}; }
 std::vector<std::string> WalkerNames() { return {"lip"}; }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options) {
   if (name == "lmpc") {
     GoalDirectParams params;
-    params.subgoal.horizon = options.lmpc.horizon;
-    params.subgoal.step_duration = options.lip.step_duration;
+    params.subgoal = SubgoalParamsFor(options);
     return std::unique_ptr<SubgoalPlanner>(std::make_unique<GoalDirectPlanner>(params));
   }
   if (name == "rrt-lmpc") {
     RrtParams params = options.rrt;
-    params.subgoal.horizon = options.lmpc.horizon;
-    params.subgoal.step_duration = options.lip.step_duration;
+    params.subgoal = SubgoalParamsFor(options);
     if (Status valid = ValidateRrtParams(params); !valid.ok()) return valid;
     return std::unique_ptr<SubgoalPlanner>(std::make_unique<RrtExpertPlanner>(params));
   }
   if (name == "policy") {
     if (options.policy_path.empty()) return Status::Error("--planner policy needs --policy FILE");
-    SubgoalParams subgoal;
-    subgoal.horizon = options.lmpc.horizon;
-    subgoal.step_duration = options.lip.step_duration;
-    return learn::MakePolicyPlanner(options.policy_path, options.stochastic, subgoal);
+    return learn::MakePolicyPlanner(options.policy_path, options.stochastic, SubgoalParamsFor(options));
   }
   return Status::Error("unknown planner '" + name + "' (available: " + JoinNames(PlannerNames()) + ")");
 }

@@ -21,6 +21,9 @@ struct StackOptions {
   bool stochastic = false;  // policy: sample instead of the mean action
 };
 
+// The subgoal-following settings that match the stack's LMPC horizon and step duration.
+SubgoalParams SubgoalParamsFor(const StackOptions& options);
+
 std::vector<std::string> PlannerNames();
 std::vector<std::string> WalkerNames();
 

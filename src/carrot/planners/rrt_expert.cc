@@ -47,21 +47,6 @@ class SeededSampler final : public ob::RealVectorStateSampler {
   double goal_bias_;
 };
 
-// Smallest signed distance from `point` to any obstacle, exact below `exact_below`.
-double Clearance(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& point, double exact_below) {
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const auto& obstacle : obstacles) {
-    const double bound = (obstacle.bounding_center() - point).norm() - obstacle.bounding_radius();
-    if (bound > exact_below) {
-      clearance = std::min(clearance, bound);
-      continue;
-    }
-    clearance = std::min(clearance, obstacle.SignedDistance(point));
-    if (clearance < exact_below) return clearance;
-  }
-  return clearance;
-}
-
 Eigen::Vector2d ToPoint(const ob::State* state) {
   const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
   return {values[0], values[1]};
@@ -94,7 +79,7 @@ bool PathPlanner::SegmentClear(const Scenario& scenario, const Eigen::Vector2d& 
   const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / params_.resolution)));
   for (int i = 0; i <= samples; ++i) {
     const Eigen::Vector2d point = a + (b - a) * (static_cast<double>(i) / samples);
-    if (Clearance(scenario.obstacles, point, clearance) <= clearance) return false;
+    if (scenario.BoundedClearance(point, clearance) <= clearance) return false;
   }
   return true;
 }
@@ -103,7 +88,7 @@ StatusOr<std::vector<Eigen::Vector2d>> PathPlanner::Plan(const Scenario& scenari
                                                          uint32_t seed) {
   // Plan with the full margin; if the start or goal is inside the margin, fall back to r_robot.
   double inflation = params_.robot_radius + params_.inflation_margin;
-  const auto inside = [&](const Eigen::Vector2d& p, double r) { return Clearance(scenario.obstacles, p, r) <= r; };
+  const auto inside = [&](const Eigen::Vector2d& p, double r) { return scenario.BoundedClearance(p, r) <= r; };
   if (inside(from, inflation) || inside(scenario.goal, inflation)) inflation = params_.robot_radius;
   if (inside(from, inflation)) return Status::Error("start is within r_robot of an obstacle");
   if (inside(scenario.goal, inflation)) return Status::Error("goal is within r_robot of an obstacle");
@@ -131,9 +116,8 @@ StatusOr<std::vector<Eigen::Vector2d>> PathPlanner::Plan(const Scenario& scenari
   });
 
   og::SimpleSetup setup(space);
-  const std::vector<Obstacle>* obstacles = &scenario.obstacles;
-  setup.setStateValidityChecker([obstacles, inflation](const ob::State* state) {
-    return Clearance(*obstacles, ToPoint(state), inflation) > inflation;
+  setup.setStateValidityChecker([&scenario, inflation](const ob::State* state) {
+    return scenario.BoundedClearance(ToPoint(state), inflation) > inflation;
   });
   setup.getSpaceInformation()->setStateValidityCheckingResolution(params_.resolution / space->getMaximumExtent());
 
@@ -303,7 +287,6 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   while (ahead > progress_ + params_.resolution && !planner_.SegmentClear(scenario_, position, subgoal, clearance)) {
     ahead = std::max(progress_ + params_.resolution, ahead - 0.25);
     subgoal = PointAt(ahead);
-    if (ahead <= progress_ + params_.resolution) break;
   }
   return CommandFromAction(ActionTowards(subgoal, walker, params_.subgoal), walker, params_.subgoal);
 }

@@ -93,19 +93,6 @@ PlannerObservation NavigationEnv::planner_observation() const {
   return PlannerObservation{&scenario_, walker_.state(), &local_map_, result_.steps};
 }
 
-double NavigationEnv::Clearance(const Eigen::Vector2d& point, double exact_below) const {
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const auto& obstacle : scenario_.obstacles) {
-    const double bound = (obstacle.bounding_center() - point).norm() - obstacle.bounding_radius();
-    if (bound > exact_below || bound > clearance) {
-      clearance = std::min(clearance, std::max(bound, exact_below));
-      continue;
-    }
-    clearance = std::min(clearance, obstacle.SignedDistance(point));
-  }
-  return clearance;
-}
-
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
   return Step(CommandFromAction(action, walker_.state(), subgoal_));
 }
@@ -152,7 +139,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     for (int s = 0; s < episode_.collision_substeps; ++s) {
       walker_.Advance(substep_);
       const WalkerState& moved = walker_.state();
-      const double clearance = Clearance(moved.com.position, kExactClearanceBelow);
+      const double clearance = scenario_.BoundedClearance(moved.com.position, kExactClearanceBelow);
       step_clearance = std::min(step_clearance, clearance);
       if (episode_.record_trace) {
         result_.trace.path.push_back({moved.time, moved.com.position, moved.com.velocity, moved.heading});

@@ -149,8 +149,6 @@ class NavigationEnv {
 
  private:
   void Observe();
-  // Smallest CoM clearance to any obstacle, exact when below `exact_below`.
-  double Clearance(const Eigen::Vector2d& point, double exact_below) const;
 
   FootstepController& controller_;
   Walker& walker_;

@@ -285,7 +285,6 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   EpisodeParams episode_params;
   episode_params.max_steps = options.max_steps;
   NavigationEnv env(lmpc, walker, episode_params);
-  const int random_steps = options.random_steps;
 
   const auto started = Clock::now();
   const int64_t first_episode = state.episode;
@@ -308,24 +307,24 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     const int index = rng.UniformInt(0, static_cast<int>(scenarios->size()) - 1);
     const uint64_t episode_seed = MixSeed(options.seed, static_cast<uint64_t>(state.episode));
     const double rho = DemoFraction(static_cast<int>(state.episode), options);
-    Observation observation = env.Reset((*scenarios)[index], episode_seed);
+    env.Reset((*scenarios)[index], episode_seed);
     while (!env.done()) {
+      const Observation& observation = env.observation();
       std::array<float, 2> a;
-      if (state.env_steps < random_steps) {
+      if (state.env_steps < options.random_steps) {
         a = {static_cast<float>(rng.Uniform(-1.0, 1.0)), static_cast<float>(rng.Uniform(-1.0, 1.0))};
       } else {
         a = agent.Act(learn::GridTensor(observation.grid), learn::ScalarTensor(observation.scalars), false);
       }
-      const StepResult& result = env.Step(learn::ActionFromNormalised(a[0], a[1]));
       learn::OnlineTransition t;
       t.scenario = index;
-      t.scalars = observation.scalars;
+      t.scalars = observation.scalars;  // before the step replaces the observation
+      const StepResult& result = env.Step(learn::ActionFromNormalised(a[0], a[1]));
       t.next_scalars = env.observation().scalars;
       t.action = a;
       t.reward = static_cast<float>(result.reward.total);
       t.terminal = result.terminated ? 1 : 0;
       buffer.Add(t);
-      observation = env.observation();
       ++state.env_steps;
 
       state.update_credit += options.updates_per_step;

@@ -1,5 +1,6 @@
 #include "carrot/world/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,6 +16,19 @@ double Scenario::InitialHeading() const {
 double Scenario::Clearance(const Eigen::Vector2d& point) const {
   double clearance = std::numeric_limits<double>::infinity();
   for (const auto& obstacle : obstacles) clearance = std::min(clearance, obstacle.SignedDistance(point));
+  return clearance;
+}
+
+double Scenario::BoundedClearance(const Eigen::Vector2d& point, double exact_below) const {
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const auto& obstacle : obstacles) {
+    const double bound = (obstacle.bounding_center() - point).norm() - obstacle.bounding_radius();
+    if (bound > exact_below || bound > clearance) {
+      clearance = std::min(clearance, std::max(bound, exact_below));
+      continue;
+    }
+    clearance = std::min(clearance, obstacle.SignedDistance(point));
+  }
   return clearance;
 }
 

@@ -19,6 +19,10 @@ struct Scenario {
   double InitialHeading() const;
   // Smallest signed distance from `point` to any obstacle (+inf without obstacles).
   double Clearance(const Eigen::Vector2d& point) const;
+  // The same distance where it is below `exact_below`; otherwise some value >= exact_below
+  // (obstacles whose bounding circle is farther are not measured exactly). Cheap enough for
+  // every collision sample and every RRT validity check.
+  double BoundedClearance(const Eigen::Vector2d& point, double exact_below) const;
 };
 
 // Checks the cross-field rules (start and goal outside every obstacle, finite values).
