@@ -17,7 +17,8 @@ PACKAGES=(
   libopenblas0-pthread     # fast BLAS for Eigen users and LibTorch
   libhdf5-dev              # demonstration datasets (HDF5, C++ API)
   libtorch-dev             # the learned subgoal policy (LibTorch 1.13)
-  python3-matplotlib       # figures (scripts/plot_training.py)
+  python3-matplotlib       # figures (scripts/carrot_plot.py, compiled into carrot)
+  python3-markdown         # tables of report.html
 )
 
 missing=()

@@ -5,7 +5,8 @@ add_library(carrot_core STATIC
   carrot/core/status.cc
   carrot/core/angles.cc
   carrot/core/atomic_file.cc
-  carrot/core/thread_pool.cc)
+  carrot/core/thread_pool.cc
+  carrot/core/machine.cc)
 target_include_directories(carrot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(carrot_core PUBLIC Eigen3::Eigen Threads::Threads)
 
@@ -86,15 +87,26 @@ target_compile_options(carrot_train PRIVATE -Wno-unused-parameter)
 
 add_library(carrot_eval STATIC
   carrot/eval/metrics.cc
-  carrot/eval/runner.cc)
+  carrot/eval/run_json.cc
+  carrot/eval/runner.cc
+  carrot/eval/evaluation.cc)
 target_link_libraries(carrot_eval PUBLIC carrot_planners PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(carrot_bench_lib STATIC
   carrot/eval/benchmarks.cc)
 target_link_libraries(carrot_bench_lib PUBLIC carrot_eval PRIVATE nlohmann_json::nlohmann_json)
 
+# The plotting script is compiled into the binary so `carrot evaluate` works from any folder.
+set(CARROT_PLOT_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/carrot_plot.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CARROT_PLOT_SCRIPT})
+file(READ ${CARROT_PLOT_SCRIPT} CARROT_PLOT_SCRIPT_TEXT)
+configure_file(carrot/cli/plot_script.cc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/cli/plot_script.cc @ONLY)
+
 add_executable(carrot
   carrot/cli/main.cc
+  carrot/cli/evaluate_command.cc
+  carrot/cli/subprocess.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/cli/plot_script.cc
   carrot/cli/common.cc
   carrot/cli/commands.cc
   carrot/cli/collect_command.cc

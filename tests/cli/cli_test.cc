@@ -123,4 +123,70 @@ TEST(Cli, RunRrtLmpcJson) {
   EXPECT_NE(RunCarrot("run --planner rrt-lmpc --rrt-algorithm prm --suite train", true).exit_code, 0);
 }
 
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(file)), {});
+}
+
+bool IsPng(const std::filesystem::path& path) {
+  const std::string text = ReadText(path);
+  return text.size() > 5000 && text.compare(1, 3, "PNG") == 0;
+}
+
+TEST(Cli, EvaluateWritesEveryArtefactAndReportsAFailedMethod) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(testing::TempDir()) / "cli-evaluate";
+  fs::remove_all(root);
+  fs::create_directories(root / "suite");
+  std::ofstream(root / "suite" / "s0.yaml") << "{name: s0, start: {x: 0, y: 0}, goal: {x: 4, y: 0}, obstacles: "
+                                               "[{type: circle, center: [2.0, 0.3], radius: 0.4}]}\n";
+  std::ofstream(root / "suite" / "s1.yaml") << "{name: s1, start: {x: 0, y: 0}, goal: {x: 1, y: 4}}\n";
+  std::ofstream(root / "broken.pt") << "not a policy";
+  fs::create_directories(root / "run");
+  std::ofstream(root / "run" / "episodes.jsonl")
+      << R"({"episode": 1, "reward": -50, "outcome": "collision"})" "\n"
+      << R"({"episode": 2, "reward": 120, "outcome": "success"})" "\n";
+  const fs::path out = root / "out";
+  const CommandResult result =
+      RunCarrot("evaluate --suite " + (root / "suite").string() + " --methods lmpc,rrt-lmpc," + (root / "broken.pt").string() +
+                    " --reference lmpc --trials 1 --runs " + (root / "run").string() + " --out " + out.string(),
+                false);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("| rrt-lmpc | 100.0 +- 0.0 |"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("| broken | failed |"), std::string::npos) << result.output;
+
+  const auto json = nlohmann::json::parse(ReadText(out / "results.json"));
+  ASSERT_EQ(json["results"].size(), 3u);
+  EXPECT_EQ(json["results"][0]["status"], "ok");
+  EXPECT_EQ(json["results"][0]["episodes"].size(), 2u);
+  EXPECT_EQ(json["results"][1]["time_ratio_pairs"], 2);
+  EXPECT_EQ(json["results"][2]["status"], "failed");
+  EXPECT_NE(json["results"][2]["error"].get<std::string>().find("broken.pt"), std::string::npos)
+      << json["results"][2]["error"];
+  EXPECT_FALSE(json["timing"].empty());
+
+  EXPECT_NE(ReadText(out / "results.md").find("## Timing per call"), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(out / "runs" / "lmpc-suite.json"));
+  EXPECT_TRUE(fs::is_regular_file(out / "traces" / "rrt-lmpc" / "suite" / "s1-trial0.json"));
+  for (const char* figure : {"success", "suite-suite", "training"}) {
+    EXPECT_TRUE(IsPng(out / "figures" / (std::string(figure) + ".png"))) << figure;
+    EXPECT_GT(fs::file_size(out / "figures" / (std::string(figure) + ".svg")), 5000u) << figure;
+  }
+  int scenario_figures = 0;
+  for (const auto& item : fs::directory_iterator(out / "figures"))
+    if (item.path().filename().string().rfind("scenario-suite-", 0) == 0 && IsPng(item.path())) ++scenario_figures;
+  EXPECT_EQ(scenario_figures, 1);
+  const std::string report = ReadText(out / "report.html");
+  size_t images = 0;
+  for (size_t at = report.find("data:image/png;base64,"); at != std::string::npos; at = report.find("data:image/png;base64,", at + 1))
+    ++images;
+  EXPECT_EQ(images, 4u);
+  EXPECT_NE(report.find("<table>"), std::string::npos);
+
+  // Bad input: one line naming the problem, non-zero exit.
+  const CommandResult bad = RunCarrot("evaluate --suite no/such --out " + out.string(), true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("no/such"), std::string::npos) << bad.output;
+}
+
 }  // namespace

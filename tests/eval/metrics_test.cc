@@ -2,19 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "test_episodes.h"
+
+#include <cmath>
+
 namespace carrot {
 namespace {
 
-EpisodeResult Episode(const std::string& scenario, int trial, Outcome outcome, double time, double reward) {
-  EpisodeResult e;
-  e.scenario = scenario;
-  e.trial = trial;
-  e.outcome = outcome;
-  e.time_s = time;
-  e.reward = reward;
-  e.steps = static_cast<int>(time / 0.4);
-  return e;
-}
+using testing_episodes::Episode;
 
 TEST(Metrics, SuccessRateAndStdOverTrials) {
   // Trial 0: 2 of 2 solved; trial 1: 1 of 2 -> rates 1.0 and 0.5: mean 0.75, population std 0.25.
@@ -42,6 +37,66 @@ TEST(Metrics, TimeRatioOnlyOverJointlySolvedScenarios) {
                                                 Episode("c", 0, Outcome::kSuccess, 20, 0)};
   EXPECT_NEAR(TimeRatio(method, reference), 1.2, 1e-12);  // only "a" counts
   EXPECT_LT(TimeRatio({Episode("b", 0, Outcome::kSuccess, 1, 0)}, reference), 0.0);
+}
+
+TEST(Metrics, TimeRatioCountsPairsPerTrial) {
+  // Scenario "a" solved by both in trial 0 (ratio 2) and trial 1 (ratio 1); trial 2 only by the method.
+  const std::vector<EpisodeResult> method = {Episode("a", 0, Outcome::kSuccess, 20, 0),
+                                             Episode("a", 1, Outcome::kSuccess, 10, 0),
+                                             Episode("a", 2, Outcome::kSuccess, 10, 0)};
+  const std::vector<EpisodeResult> reference = {Episode("a", 0, Outcome::kSuccess, 10, 0),
+                                                Episode("a", 1, Outcome::kSuccess, 10, 0),
+                                                Episode("a", 2, Outcome::kTimeout, 60, 0)};
+  const TimeRatioResult ratio = TimeRatioOver(method, reference);
+  EXPECT_EQ(ratio.pairs, 2);
+  EXPECT_NEAR(ratio.ratio, 1.5, 1e-12);
+  EXPECT_EQ(TimeRatioOver({}, reference).pairs, 0);
+  EXPECT_LT(TimeRatioOver({}, reference).ratio, 0.0);
+}
+
+TEST(Metrics, RewardAggregatesOverEpisodesAndSpreadsOverTrials) {
+  // Three trials of one scenario and one of another: the mean is over all episodes, the std over
+  // the trials' means, the episode std over episodes.
+  const std::vector<EpisodeResult> episodes = {
+      Episode("a", 0, Outcome::kSuccess, 10, 120), Episode("b", 0, Outcome::kTimeout, 60, 20),
+      Episode("a", 1, Outcome::kSuccess, 10, 110), Episode("b", 1, Outcome::kSuccess, 30, 90),
+      Episode("a", 2, Outcome::kFall, 4, -60), Episode("b", 2, Outcome::kSuccess, 30, 100)};
+  const Summary s = Summarise(episodes, "x", "suite");
+  EXPECT_EQ(s.episodes, 6);
+  EXPECT_EQ(s.trials, 3);
+  EXPECT_NEAR(s.accumulated_reward.mean, 380.0 / 6.0, 1e-12);
+  // Trial means 70, 100, 20: mean 63.33, population std sqrt(((6.67)^2 + (36.67)^2 + (43.33)^2) / 3).
+  const double m = 190.0 / 3.0;
+  EXPECT_NEAR(s.accumulated_reward.std, std::sqrt(((70 - m) * (70 - m) + (100 - m) * (100 - m) + (20 - m) * (20 - m)) / 3), 1e-9);
+  EXPECT_NEAR(s.success_rate.mean, 4.0 / 6.0, 1e-12);
+  EXPECT_NEAR(s.success_rate.std, std::sqrt(1.0 / 18.0), 1e-9);  // trial rates 0.5, 1, 0.5
+  EXPECT_EQ(s.timeouts, 1);
+  EXPECT_EQ(s.falls, 1);
+  EXPECT_NEAR(s.mean_steps, (25 + 150 + 25 + 75 + 10 + 75) / 6.0, 1e-12);
+}
+
+TEST(Metrics, PerCallTimingFromEpisodeSums) {
+  // Two episodes: solves {1, 3} us and {5} us; planner calls {2, 2} and {8} us.
+  EpisodeResult a = Episode("a", 0, Outcome::kSuccess, 1, 0), b = Episode("b", 0, Outcome::kSuccess, 1, 0);
+  a.solves = 2;
+  a.solve_us_mean = 2.0;
+  a.solve_us_squares = 1 + 9;
+  b.solves = 1;
+  b.solve_us_mean = 5.0;
+  b.solve_us_squares = 25;
+  a.plan_calls = 2;
+  a.plan_us_sum = 4;
+  a.plan_us_squares = 8;
+  b.plan_calls = 1;
+  b.plan_us_sum = 8;
+  b.plan_us_squares = 64;
+  const Summary s = Summarise({a, b}, "x", "suite");
+  EXPECT_EQ(s.solves, 3);
+  EXPECT_NEAR(s.solve_us.mean, 3.0, 1e-12);
+  EXPECT_NEAR(s.solve_us.std, std::sqrt(8.0 / 3.0), 1e-12);  // values 1, 3, 5
+  EXPECT_EQ(s.plan_calls, 3);
+  EXPECT_NEAR(s.plan_us.mean, 4.0, 1e-12);
+  EXPECT_NEAR(s.plan_us.std, std::sqrt(8.0), 1e-12);  // values 2, 2, 8
 }
 
 TEST(Metrics, MeanStd) {

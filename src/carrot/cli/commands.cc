@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "carrot/core/atomic_file.h"
 #include "carrot/eval/benchmarks.h"
 #include "carrot/eval/metrics.h"
+#include "carrot/eval/run_json.h"
 #include "carrot/eval/runner.h"
 #include "carrot/learn/policy.h"
 #include "carrot/sim/trajectory_io.h"
@@ -37,46 +37,6 @@ std::string SummaryTable(const Summary& s) {
                 s.accumulated_reward.mean, s.accumulated_reward.std, s.collisions, s.falls, s.timeouts, s.mean_steps,
                 s.mean_success_time_s, s.solve_us.mean);
   return text;
-}
-
-nlohmann::json SummaryJson(const Summary& s, const std::vector<EpisodeResult>& episodes) {
-  nlohmann::json json;
-  json["planner"] = s.planner;
-  json["suite"] = s.suite;
-  json["trials"] = s.trials;
-  json["success_rate"] = s.success_rate.mean;
-  json["success_rate_std"] = s.success_rate.std;
-  json["accumulated_reward"] = s.accumulated_reward.mean;
-  json["accumulated_reward_std"] = s.accumulated_reward.std;
-  json["accumulated_reward_episode_std"] = s.reward_episode_std;
-  json["successes"] = s.successes;
-  json["collisions"] = s.collisions;
-  json["falls"] = s.falls;
-  json["timeouts"] = s.timeouts;
-  json["mean_steps"] = s.mean_steps;
-  json["mean_time_s"] = s.mean_time_s;
-  json["mean_success_time_s"] = s.mean_success_time_s;
-  json["mpc_solve_us_mean"] = s.solve_us.mean;
-  json["mpc_solves"] = s.solves;
-  json["mpc_solves_relaxed"] = s.solves_relaxed;
-  json["mpc_solves_infeasible"] = s.solves_infeasible;
-  json["episodes"] = nlohmann::json::array();
-  for (const auto& e : episodes) {
-    json["episodes"].push_back({{"scenario", e.scenario},
-                                {"trial", e.trial},
-                                {"seed", e.seed},
-                                {"outcome", OutcomeName(e.outcome)},
-                                {"steps", e.steps},
-                                {"time_s", e.time_s},
-                                {"reward", e.reward},
-                                {"min_clearance_m", e.min_clearance},
-                                {"mpc_solves", e.solves},
-                                {"mpc_relaxed", e.solves_relaxed},
-                                {"mpc_infeasible", e.solves_infeasible},
-                                {"mpc_solve_us_mean", e.solve_us_mean},
-                                {"mpc_solve_us_max", e.solve_us_max}});
-  }
-  return json;
 }
 
 }  // namespace
@@ -121,6 +81,8 @@ void AddRunCommand(CLI::App& app) {
     double push_magnitude = 0.0;
     bool json = false;
     bool quiet = false;
+    int trace_trials = 1000;
+    double trace_dt = 0.0;
     RrtParams rrt;
   };
   auto o = std::make_shared<Options>();
@@ -143,6 +105,10 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--push-probability", o->push_probability, "chance of a push per step (default 0)");
   command->add_option("--push-magnitude", o->push_magnitude, "velocity impulse of a push, m/s");
   command->add_option("--out", o->out, "folder for per-episode trajectories and summary.json");
+  command->add_option("--trace-trials", o->trace_trials, "with --out: write trajectories of the first N trials only (default: all)")
+      ->check(CLI::Range(0, 1000));
+  command->add_option("--trace-dt", o->trace_dt, "with --out: spacing of the written CoM path samples, s (default: every 0.01 s sample)")
+      ->check(CLI::NonNegativeNumber);
   command->add_flag("--json", o->json, "print one JSON object on stdout");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   AddRrtOptions(*command, &o->rrt);
@@ -165,7 +131,7 @@ void AddRunCommand(CLI::App& app) {
     request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;
-    request.episode.record_trace = !o->out.empty();
+    request.trace_trials = o->out.empty() ? 0 : o->trace_trials;
 
     const bool progress = !o->quiet;
     auto results = RunSuite(scenarios.value(), request, [&](const EpisodeResult& e, int done, int total) {
@@ -176,20 +142,21 @@ void AddRunCommand(CLI::App& app) {
     if (!results.ok()) Fail(results.status().message());
 
     const Summary summary = Summarise(results.value(), o->planner, source);
-    nlohmann::json json = SummaryJson(summary, results.value());
+    const std::string json = RunJson(summary, results.value());
     if (!o->out.empty()) {
       std::map<std::string, const Scenario*> by_name;
       for (const auto& s : scenarios.value()) by_name[s.name] = &s;
       for (const auto& e : results.value()) {
-        const Status written = WriteEpisodeTrace(e, *by_name[e.scenario], o->out);
+        if (e.trial >= o->trace_trials) continue;
+        const Status written = WriteEpisodeTrace(e, *by_name[e.scenario], o->out, o->trace_dt);
         if (!written.ok()) Fail(written.message());
       }
-      const Status written = WriteFileAtomically(std::filesystem::path(o->out) / "summary.json", json.dump(2));
+      const Status written = WriteFileAtomically(std::filesystem::path(o->out) / "summary.json", json);
       if (!written.ok()) Fail(written.message());
-      if (progress) std::fprintf(stderr, "carrot: wrote %zu trajectories and summary.json to %s\n", results->size(), o->out.c_str());
+      if (progress) std::fprintf(stderr, "carrot: wrote the trajectories and summary.json to %s\n", o->out.c_str());
     }
     if (o->json) {
-      std::cout << json.dump(2) << std::endl;
+      std::cout << json << std::endl;
     } else {
       std::cout << SummaryTable(summary);
     }

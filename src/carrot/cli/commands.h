@@ -9,5 +9,8 @@ void AddRunCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddCollectCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
+// `argc`/`argv` are recorded in results.json.
+void AddEvaluateCommand(CLI::App& app, int argc, char** argv);
+void AddPlotCommand(CLI::App& app);
 
 }  // namespace carrot::cli

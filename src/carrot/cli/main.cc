@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   carrot::cli::AddRunCommand(app);
   carrot::cli::AddCollectCommand(app);
   carrot::cli::AddTrainCommand(app);
+  carrot::cli::AddEvaluateCommand(app, argc, argv);
+  carrot::cli::AddPlotCommand(app);
   carrot::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "carrot/core/machine.h"
 #include "carrot/eval/metrics.h"
 #include "carrot/learn/policy.h"
 #include "carrot/mpc/lmpc.h"
@@ -41,18 +42,6 @@ class RecordingController final : public FootstepController {
   Lmpc lmpc_;
   std::vector<FootstepInput>* inputs_;
 };
-
-std::string MachineDescription() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(colon + 2) + ", " + std::to_string(std::thread::hardware_concurrency()) + " threads";
-    }
-  }
-  return "unknown CPU";
-}
 
 nlohmann::json StatsJson(const TimingStats& s) {
   return {{"samples", s.samples}, {"mean", s.mean}, {"std", s.std}, {"median", s.median},

@@ -1,6 +1,7 @@
 #include "carrot/eval/metrics.h"
 
 #include <cmath>
+#include <algorithm>
 #include <numeric>
 
 namespace carrot {
@@ -15,6 +16,14 @@ MeanStd ComputeMeanStd(const std::vector<double>& values) {
   return result;
 }
 
+MeanStd MeanStdFromSums(double sum, double squares, int count) {
+  MeanStd result;
+  if (count <= 0) return result;
+  result.mean = sum / count;
+  result.std = std::sqrt(std::max(0.0, squares / count - result.mean * result.mean));
+  return result;
+}
+
 Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string& planner, const std::string& suite) {
   Summary summary;
   summary.planner = planner;
@@ -22,7 +31,8 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
   summary.episodes = static_cast<int>(episodes.size());
   std::map<int, std::vector<const EpisodeResult*>> by_trial;
   std::vector<double> rewards;
-  double steps = 0.0, time = 0.0, success_time = 0.0, solve_sum = 0.0, solve_sq = 0.0;
+  double steps = 0.0, time = 0.0, success_time = 0.0, solve_sum = 0.0, solve_squares = 0.0;
+  double plan_sum = 0.0, plan_squares = 0.0;
   for (const auto& e : episodes) {
     by_trial[e.trial].push_back(&e);
     rewards.push_back(e.reward);
@@ -39,7 +49,10 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
     summary.solves_relaxed += e.solves_relaxed;
     summary.solves_infeasible += e.solves_infeasible;
     solve_sum += e.solve_us_mean * e.solves;
-    solve_sq += e.solve_us_mean * e.solve_us_mean * e.solves;
+    solve_squares += e.solve_us_squares;
+    summary.plan_calls += e.plan_calls;
+    plan_sum += e.plan_us_sum;
+    plan_squares += e.plan_us_squares;
   }
   summary.trials = static_cast<int>(by_trial.size());
   std::vector<double> trial_success, trial_reward;
@@ -61,15 +74,12 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
     summary.mean_time_s = time / episodes.size();
   }
   if (summary.successes) summary.mean_success_time_s = success_time / summary.successes;
-  if (summary.solves) {
-    summary.solve_us.mean = solve_sum / summary.solves;
-    // Between-episode spread of the per-episode means (the per-solve spread is in `carrot bench`).
-    summary.solve_us.std = std::sqrt(std::max(0.0, solve_sq / summary.solves - summary.solve_us.mean * summary.solve_us.mean));
-  }
+  summary.solve_us = MeanStdFromSums(solve_sum, solve_squares, summary.solves);
+  summary.plan_us = MeanStdFromSums(plan_sum, plan_squares, summary.plan_calls);
   return summary;
 }
 
-double TimeRatio(const std::vector<EpisodeResult>& method, const std::vector<EpisodeResult>& reference) {
+TimeRatioResult TimeRatioOver(const std::vector<EpisodeResult>& method, const std::vector<EpisodeResult>& reference) {
   std::map<std::pair<std::string, int>, double> reference_time;
   for (const auto& e : reference)
     if (e.outcome == Outcome::kSuccess) reference_time[{e.scenario, e.trial}] = e.time_s;
@@ -82,7 +92,14 @@ double TimeRatio(const std::vector<EpisodeResult>& method, const std::vector<Epi
     sum += e.time_s / it->second;
     ++count;
   }
-  return count ? sum / count : -1.0;
+  TimeRatioResult result;
+  result.pairs = count;
+  if (count) result.ratio = sum / count;
+  return result;
+}
+
+double TimeRatio(const std::vector<EpisodeResult>& method, const std::vector<EpisodeResult>& reference) {
+  return TimeRatioOver(method, reference).ratio;
 }
 
 }  // namespace carrot

@@ -13,6 +13,8 @@ struct MeanStd {
   double std = 0.0;  // population std (over trials for the rates)
 };
 MeanStd ComputeMeanStd(const std::vector<double>& values);
+// Population mean and std from a running sum and sum of squares over `count` values.
+MeanStd MeanStdFromSums(double sum, double squares, int count);
 
 struct Summary {
   std::string planner;
@@ -29,16 +31,23 @@ struct Summary {
   double mean_steps = 0.0;
   double mean_time_s = 0.0;          // all episodes
   double mean_success_time_s = 0.0;  // successful episodes only
-  MeanStd solve_us;                  // per MPC solve over the whole run
+  MeanStd solve_us;                  // per MPC solve over the whole run (std over solves)
   int solves = 0;
+  MeanStd plan_us;                   // per subgoal-planner call (policy inference, RRT replans), std over calls
+  int plan_calls = 0;
   int solves_relaxed = 0;
   int solves_infeasible = 0;
 };
 
 Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string& planner, const std::string& suite);
 
-// Mean over scenarios solved by both (in every trial pair that both solved) of T_method / T_reference.
-// Returns a negative value when no scenario was solved by both.
+struct TimeRatioResult {
+  double ratio = -1.0;  // mean of T_method / T_reference; negative when no pair was solved by both
+  int pairs = 0;        // (scenario, trial) pairs solved by both
+};
+// Mean over the (scenario, trial) pairs that both solved of T_method / T_reference (SPEC 11).
+TimeRatioResult TimeRatioOver(const std::vector<EpisodeResult>& method, const std::vector<EpisodeResult>& reference);
+// The ratio alone (negative when no pair was solved by both).
 double TimeRatio(const std::vector<EpisodeResult>& method, const std::vector<EpisodeResult>& reference);
 
 }  // namespace carrot

@@ -36,12 +36,16 @@ StatusOr<std::vector<EpisodeResult>> RunSuite(const std::vector<Scenario>& scena
       error = "cannot build the walking stack";
       return;
     }
-    EpisodeRunner runner(request.episode, request.reward);
+    EpisodeParams traced = request.episode;
+    traced.record_trace = true;
+    const EpisodeRunner runner(request.episode, request.reward);
+    const EpisodeRunner tracing_runner(traced, request.reward);
     for (int job = next++; job < total; job = next++) {
       const int trial = job / static_cast<int>(scenarios.size());
       const int index = job % static_cast<int>(scenarios.size());
       const uint64_t seed = MixSeed(request.seed, static_cast<uint64_t>(trial) * 100000 + index);
-      results[job] = runner.Run(scenarios[index], *planner.value(), *controller.value(), *walker.value(), seed, trial);
+      const EpisodeRunner& chosen = trial < request.trace_trials ? tracing_runner : runner;
+      results[job] = chosen.Run(scenarios[index], *planner.value(), *controller.value(), *walker.value(), seed, trial);
       const int finished = ++done;
       if (progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);

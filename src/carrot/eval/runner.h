@@ -15,6 +15,7 @@ struct RunRequest {
   int trials = 1;
   uint64_t seed = 1;       // trial t of scenario i runs with MixSeed(seed, t * 100000 + i)
   int threads = 0;         // 0: one per hardware thread
+  int trace_trials = 0;    // keep the full trajectory (EpisodeResult::trace) of trials below this
   StackOptions stack;
   EpisodeParams episode;
   RewardParams reward;

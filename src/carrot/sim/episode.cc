@@ -1,5 +1,7 @@
 #include "carrot/sim/episode.h"
 
+#include <chrono>
+
 namespace carrot {
 
 EpisodeRunner::EpisodeRunner(const EpisodeParams& episode, const RewardParams& reward, const OccupancyGridParams& grid,
@@ -16,8 +18,21 @@ EpisodeResult RunEpisode(NavigationEnv& env, SubgoalPlanner& planner, const Scen
                          int trial) {
   env.Reset(scenario, seed);
   planner.Reset(env.scenario(), seed);
-  while (!env.done()) env.Step(planner.Plan(env.planner_observation()));
+  int calls = 0;
+  double sum_us = 0.0, squares_us = 0.0;
+  while (!env.done()) {
+    const auto begin = std::chrono::steady_clock::now();
+    const SubgoalCommand command = planner.Plan(env.planner_observation());
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count();
+    ++calls;
+    sum_us += us;
+    squares_us += us * us;
+    env.Step(command);
+  }
   EpisodeResult result = env.result();
+  result.plan_calls = calls;
+  result.plan_us_sum = sum_us;
+  result.plan_us_squares = squares_us;
   result.planner = planner.name();
   result.trial = trial;
   return result;

@@ -125,6 +125,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     last_status = plan.status;
     ++result_.solves;
     solve_us_sum_ += plan.solve_time_us;
+    result_.solve_us_squares += plan.solve_time_us * plan.solve_time_us;
     result_.solve_us_max = std::max(result_.solve_us_max, plan.solve_time_us);
     if (plan.status == FootstepStatus::kObstacleRelaxed) ++result_.solves_relaxed;
     if (plan.status == FootstepStatus::kInfeasible) ++result_.solves_infeasible;

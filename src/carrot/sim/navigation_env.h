@@ -110,6 +110,10 @@ struct EpisodeResult {
   int solves_failed = 0;
   double solve_us_mean = 0.0;
   double solve_us_max = 0.0;
+  double solve_us_squares = 0.0;  // sum of squared solve times, us^2 (per-call std over many episodes)
+  int plan_calls = 0;             // subgoal planner calls (one per walking step), timed by RunEpisode
+  double plan_us_sum = 0.0;
+  double plan_us_squares = 0.0;
   EpisodeTrace trace;           // filled when EpisodeParams::record_trace
 };
 

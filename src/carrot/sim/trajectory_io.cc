@@ -1,5 +1,6 @@
 #include "carrot/sim/trajectory_io.h"
 
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "carrot/core/atomic_file.h"
@@ -13,7 +14,7 @@ nlohmann::json Xy(const Eigen::Vector2d& v) { return nlohmann::json::array({v.x(
 
 }  // namespace
 
-std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenario) {
+std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenario, double path_dt) {
   nlohmann::json json;
   json["format"] = "carrot-trajectory";
   json["format_version"] = kTrajectoryFormatVersion;
@@ -38,7 +39,12 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
   path["vx"] = nlohmann::json::array();
   path["vy"] = nlohmann::json::array();
   path["heading"] = nlohmann::json::array();
-  for (const auto& s : result.trace.path) {
+  double next_kept = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < result.trace.path.size(); ++i) {
+    const auto& s = result.trace.path[i];
+    const bool last = i + 1 == result.trace.path.size();
+    if (s.time < next_kept - 1e-9 && !last) continue;
+    next_kept = s.time + path_dt;
     path["t"].push_back(s.time);
     path["x"].push_back(s.position.x());
     path["y"].push_back(s.position.y());
@@ -82,12 +88,13 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
     solves["status"].push_back(FootstepStatusName(s.status));
     solves["obstacles"].push_back(s.obstacle_constraints);
   }
-  return json.dump(1);
+  return json.dump();  // compact: evaluations keep hundreds of these
 }
 
-Status WriteEpisodeTrace(const EpisodeResult& result, const Scenario& scenario, const std::filesystem::path& folder) {
+Status WriteEpisodeTrace(const EpisodeResult& result, const Scenario& scenario, const std::filesystem::path& folder,
+                         double path_dt) {
   const std::string file = result.scenario + "-trial" + std::to_string(result.trial) + ".json";
-  return WriteFileAtomically(folder / file, EpisodeTraceJson(result, scenario));
+  return WriteFileAtomically(folder / file, EpisodeTraceJson(result, scenario, path_dt));
 }
 
 }  // namespace carrot

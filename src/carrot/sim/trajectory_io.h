@@ -11,8 +11,10 @@ namespace carrot {
 
 inline constexpr int kTrajectoryFormatVersion = 1;
 
-std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenario);
+// `path_dt` > 0 keeps one CoM path sample per that many seconds (and the last one); 0 keeps all.
+std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenario, double path_dt = 0.0);
 // Writes `<folder>/<scenario>-trial<k>.json` atomically.
-Status WriteEpisodeTrace(const EpisodeResult& result, const Scenario& scenario, const std::filesystem::path& folder);
+Status WriteEpisodeTrace(const EpisodeResult& result, const Scenario& scenario, const std::filesystem::path& folder,
+                         double path_dt = 0.0);
 
 }  // namespace carrot

@@ -1,0 +1,301 @@
+// `carrot evaluate` (SPEC 11, 12): every method on every suite, each (method, suite) run as a
+// `carrot run` child process, then results.json, results.md, figures and report.html.
+#include <unistd.h>
+
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "carrot/cli/commands.h"
+#include "carrot/cli/common.h"
+#include "carrot/cli/plot_script.h"
+#include "carrot/cli/subprocess.h"
+#include "carrot/core/atomic_file.h"
+#include "carrot/core/machine.h"
+#include "carrot/eval/evaluation.h"
+#include "carrot/eval/run_json.h"
+#include "carrot/world/scenario_io.h"
+
+namespace carrot::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvaluateOptions {
+  std::string suites = "train,unseen";
+  std::string methods;  // empty: DefaultMethods()
+  std::string runs;     // extra training-run folders for the curves
+  std::string out;
+  std::string reference = "sac-demo";
+  std::string figure_scenario;
+  std::string walker = "lip";
+  int trials = 4;
+  uint64_t seed = 1;
+  int threads = 0;
+  int max_steps = 150;
+  double trace_dt = 0.05;
+  bool no_figures = false;
+  bool quiet = false;
+};
+
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    const auto begin = item.find_first_not_of(' ');
+    const auto end = item.find_last_not_of(' ');
+    if (begin != std::string::npos) items.push_back(item.substr(begin, end - begin + 1));
+  }
+  return items;
+}
+
+std::string SuiteName(const std::string& source) {
+  if (source == "train" || source == "unseen") return source;
+  const fs::path path = fs::path(source).lexically_normal();
+  std::string name = path.filename().string();
+  if (name.empty()) name = path.parent_path().filename().string();
+  return fs::path(name).stem().string();
+}
+
+// A folder or file name that keeps method names like "my run" or "a/b" usable on disk.
+std::string SafeName(const std::string& name) {
+  std::string safe;
+  for (char c : name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  return safe;
+}
+
+// Parses "[ 12/200] scenario trial 0: success ..." progress lines of `carrot run`.
+bool ParseProgress(const std::string& line, int* done, bool* success) {
+  int total = 0;
+  if (std::sscanf(line.c_str(), "[%d/%d]", done, &total) != 2) return false;
+  *success = line.find(": success") != std::string::npos;
+  return true;
+}
+
+std::string PythonInterpreter() {
+  if (const char* chosen = std::getenv("CARROT_PYTHON"); chosen && *chosen) return chosen;
+  // Debian's interpreter has python3-matplotlib; a python3 earlier on PATH may not.
+  if (access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  return "python3";
+}
+
+MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const EvaluatedSuite& suite, int index,
+                       int count) {
+  MethodResult result;
+  result.method = method.name;
+  result.suite = suite.name;
+  const int total = static_cast<int>(suite.scenarios.size()) * o.trials;
+  if (!o.quiet)
+    std::fprintf(stderr, "carrot evaluate: [%d/%d] %s on %s (%zu scenarios x %d trials)\n", index, count,
+                 method.name.c_str(), suite.name.c_str(), suite.scenarios.size(), o.trials);
+  if (!method.error.empty()) {
+    result.error = method.error;
+    if (!o.quiet) std::fprintf(stderr, "carrot evaluate:   %s failed: %s\n", method.name.c_str(), result.error.c_str());
+    return result;
+  }
+  const fs::path out(o.out);
+  const fs::path run_file = out / "runs" / (SafeName(method.name) + "-" + SafeName(suite.name) + ".json");
+  const fs::path traces = out / "traces" / SafeName(method.name) / SafeName(suite.name);
+  std::error_code ignored;
+  fs::create_directories(run_file.parent_path(), ignored);
+  fs::create_directories(traces, ignored);
+
+  std::vector<std::string> argv = {SelfExecutable(), "run", "--planner", method.planner, "--suite", suite.source,
+                                   "--trials", std::to_string(o.trials), "--seed", std::to_string(o.seed),
+                                   "--walker", o.walker, "--max-steps", std::to_string(o.max_steps), "--json",
+                                   "--out", traces.string(), "--trace-trials", "1",
+                                   "--trace-dt", std::to_string(o.trace_dt)};
+  if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
+  if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
+
+  const fs::path partial = run_file.string() + ".tmp";
+  int successes = 0, next_report = 1;
+  std::string last_error;
+  const auto begin = std::chrono::steady_clock::now();
+  ProcessIo io;
+  io.stdout_path = partial.string();
+  io.stderr_line = [&](const std::string& line) {
+    int done = 0;
+    bool success = false;
+    if (ParseProgress(line, &done, &success)) {
+      successes += success;
+      if (!o.quiet && (done * 4 >= next_report * total || done == total)) {
+        std::fprintf(stderr, "carrot evaluate:   %s on %s: %d/%d episodes, %d successes\n", method.name.c_str(),
+                     suite.name.c_str(), done, total, successes);
+        while (next_report * total <= done * 4) ++next_report;
+      }
+      return;
+    }
+    if (line.rfind("carrot: wrote", 0) == 0) return;
+    if (line.rfind("carrot: error: ", 0) == 0) last_error = line.substr(15);
+    if (!o.quiet) std::fprintf(stderr, "carrot evaluate:   %s: %s\n", method.name.c_str(), line.c_str());
+  };
+  const ProcessResult process = RunProcess(argv, io);
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (!process.ok()) {
+    result.error = !last_error.empty() ? last_error : "carrot run " + process.Describe();
+    if (process.signal) result.error = "carrot run " + process.Describe();
+    fs::remove(partial, ignored);
+  } else {
+    fs::rename(partial, run_file, ignored);
+    std::ifstream file(run_file);
+    std::stringstream text;
+    text << file.rdbuf();
+    auto episodes = ParseRunJson(text.str(), run_file.string());
+    if (!episodes.ok()) {
+      result.error = episodes.status().message();
+    } else if (static_cast<int>(episodes->size()) != total) {
+      result.error = run_file.string() + ": " + std::to_string(episodes->size()) + " episodes, expected " +
+                     std::to_string(total);
+    } else {
+      result.episodes = std::move(episodes.value());
+      result.summary = Summarise(result.episodes, method.name, suite.name);
+    }
+  }
+  if (!o.quiet) {
+    if (result.ok()) {
+      std::fprintf(stderr, "carrot evaluate:   %s on %s: success %.1f %%, reward %.2f, %.1f s\n", method.name.c_str(),
+                   suite.name.c_str(), 100.0 * result.summary.success_rate.mean, result.summary.accumulated_reward.mean,
+                   result.wall_s);
+    } else {
+      std::fprintf(stderr, "carrot evaluate:   %s on %s failed: %s\n", method.name.c_str(), suite.name.c_str(),
+                   result.error.c_str());
+    }
+  }
+  return result;
+}
+
+std::string CommandLine(int argc, char** argv) {
+  std::string line = "carrot";
+  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+  return line;
+}
+
+}  // namespace
+
+int RunPlotScript(const std::vector<std::string>& arguments) {
+  std::vector<std::string> argv = {PythonInterpreter(), "-"};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  ProcessIo io;
+  io.stdin_text = kPlotScript;
+  const ProcessResult process = RunProcess(argv, io);
+  if (process.ok()) return 0;
+  std::fprintf(stderr, "carrot: error: the plotting script (%s) failed: %s%s\n", argv[0].c_str(),
+               process.Describe().c_str(),
+               process.started ? "" : " (install python3-matplotlib, or set CARROT_PYTHON to a Python with matplotlib)");
+  return 1;
+}
+
+void AddEvaluateCommand(CLI::App& app, int argc, char** argv) {
+  auto* command = app.add_subcommand("evaluate", "Run every method on every suite and write tables, figures and report.html");
+  command->footer(R"(
+Methods: lmpc, rrt-lmpc (model-based), sac-demo, sac, ppo, cql (the committed policies under
+policies/), any run folder or policy file, or NAME=PATH. Each (method, suite) runs as its own
+`carrot run` process: one that fails is reported as failed and the others go on.
+Writes to --out: results.json, results.md (also printed), runs/*.json, traces/ (trial 0),
+figures/*.png and *.svg, report.html.)");
+  auto o = std::make_shared<EvaluateOptions>();
+  command->add_option("--suite", o->suites, "comma-separated suites: train, unseen, or files / folders (default train,unseen)");
+  command->add_option("--methods", o->methods, "comma-separated methods (default: lmpc, rrt-lmpc and every committed policy)");
+  command->add_option("--trials", o->trials, "full passes over each suite (default 4)")->check(CLI::Range(1, 1000));
+  command->add_option("--out", o->out, "output folder")->required();
+  command->add_option("--seed", o->seed, "base seed (the same for every method, so trials match)");
+  command->add_option("--threads", o->threads, "worker threads per run (default: all cores)");
+  command->add_option("--walker", o->walker, "walker: lip");
+  command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150 = 60 s)")->check(CLI::Range(1, 100000));
+  command->add_option("--reference", o->reference, "method the time ratios divide by (default sac-demo)");
+  command->add_option("--figure-scenario", o->figure_scenario, "scenario of the path / velocity / turn-rate figure (default: picked)");
+  command->add_option("--runs", o->runs, "comma-separated extra training-run folders for the training curves");
+  command->add_option("--trace-dt", o->trace_dt, "spacing of the stored CoM path samples, s (default 0.05)")->check(CLI::PositiveNumber);
+  command->add_flag("--no-figures", o->no_figures, "tables only (no Python)");
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  const std::string command_line = CommandLine(argc, argv);
+  command->callback([o, command_line]() {
+    const auto begin = std::chrono::steady_clock::now();
+    Evaluation evaluation;
+    evaluation.date = UtcTimestamp();
+    evaluation.machine = MachineDescription();
+    evaluation.command = command_line;
+    evaluation.walker = o->walker;
+    evaluation.trials = o->trials;
+    evaluation.seed = o->seed;
+    evaluation.reference = o->reference;
+    evaluation.figure_scenario = o->figure_scenario;
+
+    for (const auto& source : SplitList(o->suites)) {
+      auto scenarios = LoadSuite(source);
+      if (!scenarios.ok()) Fail(scenarios.status().message());
+      EvaluatedSuite suite{SuiteName(source), source, std::move(scenarios.value())};
+      for (const auto& other : evaluation.suites)
+        if (other.name == suite.name) Fail("evaluate: --suite names '" + suite.name + "' twice");
+      evaluation.suites.push_back(std::move(suite));
+    }
+    if (evaluation.suites.empty()) Fail("evaluate: --suite is empty");
+    if (!o->figure_scenario.empty()) {
+      bool found = false;
+      for (const auto& suite : evaluation.suites)
+        for (const auto& s : suite.scenarios) found |= s.name == o->figure_scenario;
+      if (!found) Fail("evaluate: --figure-scenario '" + o->figure_scenario + "' is in none of the suites");
+    }
+    const auto tokens = o->methods.empty() ? DefaultMethods() : SplitList(o->methods);
+    if (tokens.empty()) Fail("evaluate: --methods is empty");
+    for (const auto& token : tokens) {
+      MethodSpec method = ResolveMethod(token);
+      for (const auto& other : evaluation.methods)
+        if (other.name == method.name) Fail("evaluate: two methods are named '" + method.name + "' (use NAME=PATH)");
+      evaluation.methods.push_back(std::move(method));
+    }
+    std::error_code error;
+    fs::create_directories(o->out, error);
+    if (error) Fail("evaluate: cannot create " + o->out + ": " + error.message());
+
+    const int count = static_cast<int>(evaluation.methods.size() * evaluation.suites.size());
+    int index = 0;
+    for (const auto& method : evaluation.methods)
+      for (const auto& suite : evaluation.suites) evaluation.results.push_back(RunMethod(*o, method, suite, ++index, count));
+    ComputeTimeRatios(evaluation);
+
+    for (const auto& method : evaluation.methods)
+      if (!method.run_folder.empty() && fs::is_regular_file(fs::path(method.run_folder) / "episodes.jsonl"))
+        evaluation.training_runs.push_back({method.name, method.run_folder});
+    for (const auto& folder : SplitList(o->runs)) {
+      if (!fs::is_regular_file(fs::path(folder) / "episodes.jsonl"))
+        Fail("evaluate: --runs " + folder + ": no episodes.jsonl in that folder");
+      evaluation.training_runs.push_back({SuiteName(folder), folder});
+    }
+    evaluation.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+
+    const fs::path out(o->out);
+    for (const auto& [file, text] : {std::pair<const char*, std::string>{"results.json", EvaluationJson(evaluation)},
+                                     {"results.md", EvaluationMarkdown(evaluation)}}) {
+      const Status written = WriteFileAtomically(out / file, text);
+      if (!written.ok()) Fail(written.message());
+    }
+    std::cout << EvaluationMarkdown(evaluation) << std::flush;
+    int failed = 0;
+    for (const auto& r : evaluation.results) failed += !r.ok();
+    if (!o->quiet)
+      std::fprintf(stderr, "carrot evaluate: wrote results.json and results.md to %s (%d of %d runs failed), %.0f s\n",
+                   o->out.c_str(), failed, count, evaluation.wall_s);
+    if (o->no_figures) return;
+    if (RunPlotScript({"evaluation", o->out}) != 0) Exit(1);
+  });
+}
+
+void AddPlotCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("plot", "Draw figures again: `plot evaluation DIR` or `plot training RUN... --out FILE.png`");
+  command->allow_extras();
+  command->prefix_command();
+  command->callback([command]() {
+    const auto arguments = command->remaining();
+    if (arguments.empty()) Fail("plot: give `evaluation DIR` or `training RUN... --out FILE.png`");
+    if (const int code = RunPlotScript(arguments); code != 0) Exit(code);
+  });
+}
+
+}  // namespace carrot::cli

@@ -1,0 +1,131 @@
+#include "carrot/eval/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include "test_episodes.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "carrot/eval/run_json.h"
+
+namespace carrot {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing_episodes::Episode;
+
+MethodResult Result(const std::string& method, const std::string& error, std::vector<EpisodeResult> episodes) {
+  MethodResult result;
+  result.method = method;
+  result.suite = "train";
+  result.error = error;
+  result.episodes = std::move(episodes);
+  if (result.ok()) result.summary = Summarise(result.episodes, method, "train");
+  return result;
+}
+
+fs::path PoliciesFolder() {
+  const fs::path folder = fs::path(testing::TempDir()) / "evaluation_test_policies";
+  fs::create_directories(folder / "sac-demo");
+  std::ofstream(folder / "sac-demo" / "policy.pt") << "x";
+  std::ofstream(folder / "sac-demo" / "episodes.jsonl") << "";
+  return folder;
+}
+
+TEST(Evaluation, ResolvesPlannersAlgorithmsFoldersFilesAndNames) {
+  const fs::path policies = PoliciesFolder();
+  const MethodSpec lmpc = ResolveMethod("lmpc", policies.string());
+  EXPECT_EQ(lmpc.planner, "lmpc");
+  EXPECT_TRUE(lmpc.error.empty());
+
+  const MethodSpec committed = ResolveMethod("sac-demo", policies.string());
+  EXPECT_EQ(committed.planner, "policy");
+  EXPECT_EQ(committed.policy_path, (policies / "sac-demo" / "policy.pt").string());
+  EXPECT_TRUE(committed.error.empty());
+
+  const MethodSpec missing = ResolveMethod("ppo", policies.string());
+  EXPECT_NE(missing.error.find("no committed policy"), std::string::npos) << missing.error;
+
+  const MethodSpec folder = ResolveMethod("mine=" + (policies / "sac-demo").string(), policies.string());
+  EXPECT_EQ(folder.name, "mine");
+  EXPECT_EQ(folder.run_folder, (policies / "sac-demo").string());
+  EXPECT_TRUE(folder.error.empty());
+
+  const MethodSpec file = ResolveMethod((policies / "sac-demo" / "policy.pt").string(), policies.string());
+  EXPECT_EQ(file.name, "sac-demo");  // a file named policy.pt takes its folder's name
+  EXPECT_EQ(file.run_folder, (policies / "sac-demo").string());
+
+  const MethodSpec unknown = ResolveMethod("teleport", policies.string());
+  EXPECT_NE(unknown.error.find("unknown method 'teleport'"), std::string::npos) << unknown.error;
+
+  const auto defaults = DefaultMethods(policies.string());
+  EXPECT_EQ(defaults, (std::vector<std::string>{"lmpc", "rrt-lmpc", "sac-demo"}));
+}
+
+TEST(Evaluation, RunJsonRoundTripsTheEpisodes) {
+  std::vector<EpisodeResult> episodes = {Episode("a", 0, Outcome::kSuccess, 10, 120),
+                                         Episode("b", 1, Outcome::kCollision, 4, -70)};
+  episodes[0].plan_calls = 25;
+  episodes[0].plan_us_sum = 100;
+  episodes[1].min_clearance = std::numeric_limits<double>::infinity();
+  const Summary summary = Summarise(episodes, "lmpc", "s");
+  auto parsed = ParseRunJson(RunJson(summary, episodes), "run.json");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
+  ASSERT_EQ(parsed->size(), 2u);
+  EXPECT_EQ(parsed.value()[1].outcome, Outcome::kCollision);
+  EXPECT_EQ(parsed.value()[1].trial, 1);
+  EXPECT_DOUBLE_EQ(parsed.value()[0].reward, 120);
+  EXPECT_EQ(parsed.value()[0].plan_calls, 25);
+  EXPECT_TRUE(std::isinf(parsed.value()[1].min_clearance));
+
+  const auto bad = ParseRunJson(R"({"episodes": [{"scenario": "a", "trial": 0, "outcome": "flew", "steps": 1,
+                                     "time_s": 1, "reward": 0}]})", "run.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("run.json: episodes[0]: field 'outcome'"), std::string::npos);
+  EXPECT_FALSE(ParseRunJson("not json", "run.json").ok());
+}
+
+TEST(Evaluation, TablesShowRatiosAgainstTheReferenceAndFailedMethods) {
+  Evaluation e;
+  e.date = "2026-12-13 00:00 UTC";
+  e.machine = "test machine";
+  e.trials = 1;
+  e.methods = {ResolveMethod("lmpc"), ResolveMethod("rrt-lmpc")};
+  e.methods[1].name = "broken";
+  e.reference = "lmpc";
+  Scenario a, b;
+  a.name = "a";
+  b.name = "b";
+  e.suites = {{"train", "train", {a, b}}};
+  e.results = {Result("lmpc", "", {Episode("a", 0, Outcome::kSuccess, 10, 100), Episode("b", 0, Outcome::kSuccess, 20, 90)}),
+               Result("other", "", {Episode("a", 0, Outcome::kSuccess, 15, 80), Episode("b", 0, Outcome::kTimeout, 60, 10)}),
+               Result("broken", "carrot run crashed: signal 11 (Segmentation fault)", {})};
+  e.methods.push_back(ResolveMethod("lmpc"));
+  e.methods.back().name = "other";
+  ComputeTimeRatios(e);
+  EXPECT_EQ(e.Find("other", "train")->time_ratio.pairs, 1);
+  EXPECT_NEAR(e.Find("other", "train")->time_ratio.ratio, 1.5, 1e-12);
+  EXPECT_EQ(e.Find("broken", "train")->time_ratio.pairs, 0);
+
+  const std::string markdown = EvaluationMarkdown(e);
+  EXPECT_NE(markdown.find("| lmpc | 100.0 +- 0.0 | 95.00 +- 0.00 | 1 (reference) |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| other | 50.0 +- 0.0 | 45.00 +- 0.00 | 1.500 (1) | 0 | 0 | 1 |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| broken | failed |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("broken on train: carrot run crashed: signal 11"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| 84 +- 0.0 | 91.06 |"), std::string::npos) << "paper column for lmpc on train";
+
+  const nlohmann::json json = nlohmann::json::parse(EvaluationJson(e));
+  EXPECT_EQ(json["format"], "carrot-evaluation");
+  ASSERT_EQ(json["results"].size(), 3u);
+  EXPECT_EQ(json["results"][1]["time_ratio_pairs"], 1);
+  EXPECT_NEAR(json["results"][1]["success_rate"].get<double>(), 0.5, 1e-12);
+  EXPECT_EQ(json["results"][1]["episodes"].size(), 2u);
+  EXPECT_EQ(json["results"][2]["status"], "failed");
+  EXPECT_EQ(json["suites"][0]["scenarios"].size(), 2u);
+}
+
+}  // namespace
+}  // namespace carrot
