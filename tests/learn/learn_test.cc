@@ -152,6 +152,52 @@ TEST(DemoMixing, RenderedGridsMatchTheEnvsGrids) {
   EXPECT_GT(expected.sum().item<float>(), 0.0f);
 }
 
+TEST(Cql, ConservativeGapOnAConstructedBatch) {
+  // Row 0: log(e^1 + e^2 + e^3) - 3 = 0.40761; row 1: log 3 - (-1) = 2.09861; mean 1.25311.
+  const torch::Tensor proposal = torch::tensor({1.0f, 2.0f, 3.0f, 0.0f, 0.0f, 0.0f}).reshape({2, 3});
+  const torch::Tensor data = torch::tensor({3.0f, -1.0f}).reshape({2, 1});
+  EXPECT_NEAR(learn::ConservativeGap(proposal, data, 1.0).item<double>(), (0.407606 + 2.098612) / 2, 1e-5);
+  // A low temperature turns the logsumexp into a max: (3 - 3 + 0 - (-1)) / 2.
+  EXPECT_NEAR(learn::ConservativeGap(proposal, data, 0.01).item<double>(), 0.5 + 0.01 * std::log(3.0) / 2, 1e-3);
+}
+
+TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
+  // Every transition of the batch takes the action (0.5, 0.5). After the same updates, CQL's
+  // critic must rank an action the data never took far below the data's action; SAC's need not.
+  torch::manual_seed(3);
+  const int64_t n = 32;
+  learn::Batch batch;
+  batch.grid = torch::zeros({n, 1, learn::kGridSide, learn::kGridSide});
+  batch.next_grid = batch.grid.clone();
+  batch.scalars = torch::rand({n, learn::kScalarInputs});
+  batch.next_scalars = batch.scalars.clone();
+  batch.action = torch::full({n, 2}, 0.5f);
+  batch.reward = torch::ones({n, 1});
+  batch.not_done = torch::ones({n, 1});
+  auto gap_after_training = [&](double weight) {
+    learn::SacConfig config;
+    config.network.channels = {2, 4, 4};
+    config.network.encoder_hidden = 32;
+    config.network.features = 32;
+    config.network.hidden = {64, 64, 32};
+    config.cql_weight = weight;
+    learn::SacAgent agent(config, 7);
+    double conservative = 0.0;
+    for (int i = 0; i < 150; ++i) conservative = agent.Update(batch).conservative;
+    torch::NoGradGuard no_grad;
+    const torch::Tensor features = agent.q1()->Features(batch.grid, batch.scalars);
+    const torch::Tensor data_q = agent.q1()->Values(features, batch.action.unsqueeze(1));
+    const torch::Tensor other_q = agent.q1()->Values(features, torch::full({n, 1, 2}, -0.8f));
+    return std::make_pair((other_q - data_q).mean().item<double>(), conservative);
+  };
+  const auto [sac_gap, sac_conservative] = gap_after_training(0.0);
+  const auto [cql_gap, cql_conservative] = gap_after_training(5.0);
+  EXPECT_EQ(sac_conservative, 0.0);
+  EXPECT_GT(cql_conservative, 0.0);  // the logsumexp still lies above the data's Q
+  EXPECT_LT(cql_gap, -1.0) << "CQL: Q(s, a_out) - Q(s, a_data) = " << cql_gap;
+  EXPECT_LT(cql_gap, sac_gap - 1.0) << "SAC gap " << sac_gap << ", CQL gap " << cql_gap;
+}
+
 train::TrainOptions TinyRun(const fs::path& out, const fs::path& suite, const fs::path& demos, int episodes) {
   train::TrainOptions o;
   o.out = out;
@@ -232,6 +278,36 @@ TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
     EXPECT_EQ(ja["reward"], jb["reward"]);
     EXPECT_EQ(ja["updates"], jb["updates"]);
   }
+}
+
+TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
+  const fs::path straight = TempFolder("cql-straight"), stopped = TempFolder("cql-stopped");
+  auto options = [&](const fs::path& out) {
+    train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 4);
+    o.algo = "cql";
+    o.sac.cql_weight = 5.0;
+    o.updates_per_episode = 3;
+    return o;
+  };
+  ASSERT_TRUE(train::Train(options(straight)).ok());
+  train::TrainOptions first = options(stopped);
+  first.stop_after = 2;
+  ASSERT_TRUE(train::Train(first).ok());
+  train::TrainOptions resumed = options(stopped);
+  resumed.resume = true;
+  const Status status = train::Train(resumed);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(PolicyParameters(straight / "policy.pt", first.sac.network), PolicyParameters(stopped / "policy.pt", first.sac.network));
+  const auto lines = Lines(straight / "episodes.jsonl");
+  ASSERT_EQ(lines.size(), 4u);
+  const auto last = nlohmann::json::parse(lines.back());
+  EXPECT_EQ(last["updates"], 12);  // 4 episodes x 3 updates, none from the env
+  EXPECT_EQ(last["rho"], 1.0);
+  std::ifstream config(straight / "config.json");
+  EXPECT_EQ(nlohmann::json::parse(config)["sac"]["cql_weight"], 5.0);
+  train::TrainOptions no_demos = options(TempFolder("cql-no-demos"));
+  no_demos.demos.clear();
+  EXPECT_NE(train::Train(no_demos).message().find("needs --demos"), std::string::npos);
 }
 
 TEST(Training, MismatchedCorruptAndExistingCheckpointsAreRefused) {

@@ -25,7 +25,8 @@ actor, for run --planner policy), config.json, episodes.jsonl (one line per epis
 losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto o = std::make_shared<train::TrainOptions>();
   auto random_steps = std::make_shared<int>(-1);
-  command->add_option("--algo", o->algo, "sac-demo (default) or sac")->check(CLI::IsMember({"sac-demo", "sac"}));
+  command->add_option("--algo", o->algo, "sac-demo (default), sac, or cql (offline on --demos)")
+      ->check(CLI::IsMember(train::TrainAlgorithms()));
   command->add_option("--out", o->out, "run folder")->required();
   command->add_option("--demos", o->demos, "demonstration file from carrot collect (sac-demo)");
   command->add_option("--episodes", o->episodes, "training episodes (default 10000)")->check(CLI::Range(1, 100000000));
@@ -49,13 +50,28 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
       ->check(CLI::Range(1, 256));
   command->add_option("--stop-after", o->stop_after, "checkpoint and stop after this many episodes (continue with --resume)")
       ->check(CLI::NonNegativeNumber);
+  auto cql_weight = std::make_shared<double>(5.0);
+  command->add_option("--cql-weight", *cql_weight, "cql: weight of the conservative gap (default 5)")->check(CLI::PositiveNumber);
+  command->add_option("--cql-samples", o->sac.cql_samples, "cql: actions per proposal in the logsumexp (default 10)")
+      ->check(CLI::Range(1, 1000));
+  command->add_option("--updates-per-episode", o->updates_per_episode,
+                      "cql: gradient steps per logged episode (default 13; 10 000 episodes then make about as many "
+                      "steps as sac-demo)")
+      ->check(CLI::Range(1, 100000));
   command->add_flag("--quiet", o->quiet, "no progress lines");
-  command->callback([o, random_steps]() {
+  command->callback([o, random_steps, cql_weight]() {
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
+    if (o->algo == "cql") o->sac.cql_weight = *cql_weight;
     if (!o->quiet) {
-      std::fprintf(stderr, "carrot train: %s %s, %d episodes, updates per step %.2f, into %s\n",
-                   o->resume ? "resuming" : "starting", o->algo.c_str(), o->episodes, o->updates_per_step,
-                   o->out.string().c_str());
+      if (o->algo == "cql") {
+        std::fprintf(stderr, "carrot train: %s cql (offline on %s), %d episodes of %d updates, into %s\n",
+                     o->resume ? "resuming" : "starting", o->demos.string().c_str(), o->episodes,
+                     o->updates_per_episode, o->out.string().c_str());
+      } else {
+        std::fprintf(stderr, "carrot train: %s %s, %d episodes, updates per step %.2f, into %s\n",
+                     o->resume ? "resuming" : "starting", o->algo.c_str(), o->episodes, o->updates_per_step,
+                     o->out.string().c_str());
+      }
     }
     int last = 0;
     const Status status = train::Train(*o, [&](const train::TrainProgress& p) {

@@ -27,6 +27,12 @@ struct SacConfig {
   double tau = 0.005;             // target smoothing, ours (the common SAC default)
   double target_entropy = -0.5;   // SPEC 10, of the normalised 2-D action
   double initial_alpha = 0.1;     // ours
+  // Conservative Q-learning (CQL(H), Kumar et al. 2020) on top of SAC: 0 is plain SAC. The
+  // critics also minimise cql_weight * (T logsumexp(Q(s, a~mu) / T) - Q(s, a_data)), with
+  // cql_samples actions each from the uniform, pi(.|s) and pi(.|s') proposals.
+  double cql_weight = 0.0;        // ours: 5 for --algo cql (a common choice for continuous control)
+  int cql_samples = 10;           // per proposal (ours, as in the CQL paper)
+  double cql_temperature = 1.0;
   NetworkConfig network;
 
   std::string ToJson() const;

@@ -72,6 +72,16 @@ torch::Tensor CriticImpl::forward(const torch::Tensor& grid, const torch::Tensor
   return head_(torch::cat({encoder_(grid), scalars, action}, 1));
 }
 
+torch::Tensor CriticImpl::Features(const torch::Tensor& grid, const torch::Tensor& scalars) {
+  return torch::cat({encoder_(grid), scalars}, 1);
+}
+
+torch::Tensor CriticImpl::Values(const torch::Tensor& features, const torch::Tensor& actions) {
+  const int64_t batch = actions.size(0), count = actions.size(1);
+  const torch::Tensor repeated = features.unsqueeze(1).expand({batch, count, features.size(1)});
+  return head_(torch::cat({repeated, actions}, 2).reshape({batch * count, -1})).reshape({batch, count});
+}
+
 void SoftUpdate(torch::nn::Module& target, const torch::nn::Module& source, double tau) {
   torch::NoGradGuard no_grad;
   auto target_parameters = target.parameters();

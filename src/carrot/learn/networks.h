@@ -70,6 +70,10 @@ class CriticImpl : public torch::nn::Module {
   explicit CriticImpl(const NetworkConfig& config);
   // action: normalised to [-1, 1]^2 -> Q [B, 1]
   torch::Tensor forward(const torch::Tensor& grid, const torch::Tensor& scalars, const torch::Tensor& action);
+  // The state part once, then Q for many actions per state (CQL): features [B, F], actions
+  // [B, M, 2] -> Q [B, M].
+  torch::Tensor Features(const torch::Tensor& grid, const torch::Tensor& scalars);
+  torch::Tensor Values(const torch::Tensor& features, const torch::Tensor& actions);
 
  private:
   Encoder encoder_{nullptr};

@@ -18,6 +18,11 @@ std::string SacConfig::ToJson() const {
   json["tau"] = tau;
   json["target_entropy"] = target_entropy;
   json["initial_alpha"] = initial_alpha;
+  if (cql_weight > 0.0) {  // only then, so that SAC checkpoints of earlier versions still resume
+    json["cql_weight"] = cql_weight;
+    json["cql_samples"] = cql_samples;
+    json["cql_temperature"] = cql_temperature;
+  }
   json["network"] = nlohmann::json::parse(network.ToJson());
   return json.dump();
 }
@@ -63,9 +68,15 @@ SacLosses SacAgent::Update(const Batch& b) {
                                             q2_target_->forward(b.next_grid, b.next_scalars, sample.action));
     target = b.reward + config_.gamma * b.not_done * (q_next - alpha * sample.log_prob);
   }
-  const torch::Tensor q1 = q1_->forward(b.grid, b.scalars, b.action);
-  const torch::Tensor q2 = q2_->forward(b.grid, b.scalars, b.action);
-  const torch::Tensor critic_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
+  torch::Tensor critic_loss;
+  if (config_.cql_weight > 0.0) {
+    critic_loss = ConservativeCriticLoss(b, target, &losses);
+  } else {
+    const torch::Tensor q1 = q1_->forward(b.grid, b.scalars, b.action);
+    const torch::Tensor q2 = q2_->forward(b.grid, b.scalars, b.action);
+    critic_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
+    losses.q_mean = q1.mean().item<double>();
+  }
   critic_optimizer_->zero_grad();
   critic_loss.backward();
   critic_optimizer_->step();
@@ -91,9 +102,48 @@ SacLosses SacAgent::Update(const Batch& b) {
   losses.actor = actor_loss.item<double>();
   losses.alpha_loss = alpha_loss.item<double>();
   losses.alpha = this->alpha();
-  losses.q_mean = q1.mean().item<double>();
   losses.log_prob = sample.log_prob.mean().item<double>();
   return losses;
+}
+
+torch::Tensor ConservativeGap(const torch::Tensor& proposal_q, const torch::Tensor& data_q, double temperature) {
+  return (temperature * torch::logsumexp(proposal_q / temperature, 1, /*keepdim=*/true) - data_q).mean();
+}
+
+torch::Tensor SacAgent::ConservativeCriticLoss(const Batch& b, const torch::Tensor& target, SacLosses* losses) {
+  const int64_t batch = b.action.size(0), n = config_.cql_samples;
+  torch::Tensor proposals, log_density;
+  {
+    torch::NoGradGuard no_grad;
+    // Uniform on [-1, 1]^2 has density 1/4; the policy proposals carry their own log-probability.
+    const torch::Tensor uniform = torch::rand({batch, n, kActionDims}, generator_) * 2.0 - 1.0;
+    const torch::Tensor uniform_log = torch::full({batch, n}, -std::log(4.0));
+    auto policy_samples = [&](const torch::Tensor& grid, const torch::Tensor& scalars) {
+      const GaussianOutput g = actor_->forward(grid, scalars);
+      const torch::Tensor mean = g.mean.unsqueeze(1).expand({batch, n, kActionDims}).reshape({batch * n, kActionDims});
+      const torch::Tensor log_std = g.log_std.unsqueeze(1).expand({batch, n, kActionDims}).reshape({batch * n, kActionDims});
+      const SquashedSample s = SampleSquashed(mean, log_std, generator_);
+      return std::make_pair(s.action.reshape({batch, n, kActionDims}), s.log_prob.reshape({batch, n}));
+    };
+    const auto [now, now_log] = policy_samples(b.grid, b.scalars);
+    const auto [next, next_log] = policy_samples(b.next_grid, b.next_scalars);
+    proposals = torch::cat({uniform, now, next}, 1);
+    log_density = torch::cat({uniform_log, now_log, next_log}, 1);
+  }
+  torch::Tensor loss = torch::zeros({});
+  double gaps = 0.0, q_mean = 0.0;
+  for (Critic* critic : {&q1_, &q2_}) {
+    const torch::Tensor features = (*critic)->Features(b.grid, b.scalars);
+    const torch::Tensor data_q = (*critic)->Values(features, b.action.unsqueeze(1));
+    const torch::Tensor proposal_q = (*critic)->Values(features, proposals) - log_density;
+    const torch::Tensor gap = ConservativeGap(proposal_q, data_q, config_.cql_temperature);
+    loss = loss + torch::mse_loss(data_q, target) + config_.cql_weight * gap;
+    gaps += gap.item<double>() / 2.0;
+    if (critic == &q1_) q_mean = data_q.mean().item<double>();
+  }
+  losses->conservative = gaps;
+  losses->q_mean = q_mean;
+  return loss;
 }
 
 std::vector<std::pair<const char*, torch::nn::Module*>> SacAgent::Modules() {

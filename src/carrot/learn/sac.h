@@ -23,7 +23,13 @@ struct SacLosses {
   double alpha = 0.0;
   double q_mean = 0.0;   // mean Q of the batch actions
   double log_prob = 0.0; // mean log-probability of fresh actions (minus the entropy estimate)
+  double conservative = 0.0;  // CQL: mean of the two critics' conservative gaps (0 without CQL)
 };
+
+// The CQL(H) gap of one critic: mean over the batch of T logsumexp_j(proposal_q[:, j] / T) -
+// data_q, where proposal_q [B, M] already has each proposal's log-density subtracted
+// (importance sampling) and data_q [B, 1] is Q of the dataset's actions.
+torch::Tensor ConservativeGap(const torch::Tensor& proposal_q, const torch::Tensor& data_q, double temperature);
 
 class SacAgent {
  public:
@@ -40,10 +46,14 @@ class SacAgent {
   void Load(torch::serialize::InputArchive& archive);
 
   Actor& actor() { return actor_; }
+  Critic& q1() { return q1_; }
   const SacConfig& config() const { return config_; }
   double alpha() const;
 
  private:
+  // Critic loss of CQL: Bellman errors of both critics plus the weighted conservative gaps.
+  torch::Tensor ConservativeCriticLoss(const Batch& batch, const torch::Tensor& target, SacLosses* losses);
+
   // The parts a checkpoint holds, by archive key.
   std::vector<std::pair<const char*, torch::nn::Module*>> Modules();
   std::vector<std::pair<const char*, torch::optim::Optimizer*>> Optimizers();

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <fstream>
@@ -211,12 +212,16 @@ std::string TrainOptions::ToJson() const {
   json["updates_per_step"] = updates_per_step;
   json["random_steps"] = random_steps;
   json["max_steps"] = max_steps;
+  if (algo == "cql") json["updates_per_episode"] = updates_per_episode;  // absent for SAC: old checkpoints resume
   json["sac"] = nlohmann::json::parse(sac.ToJson());
   json["demos"] = demos.filename().string();
   return json.dump();
 }
 
+std::vector<std::string> TrainAlgorithms() { return {"sac-demo", "sac", "cql"}; }
+
 double DemoFraction(int episode, const TrainOptions& options) {
+  if (options.algo == "cql") return 1.0;  // offline: demonstrations only
   if (options.algo != "sac-demo") return 0.0;
   const double horizon = options.rho_decay_fraction * options.episodes;
   if (horizon <= 0.0) return options.rho_end;
@@ -225,9 +230,13 @@ double DemoFraction(int episode, const TrainOptions& options) {
 }
 
 Status Train(const TrainOptions& options, const TrainCallback& progress) {
-  if (options.algo != "sac-demo" && options.algo != "sac") {
-    return Status::Error("train: --algo '" + options.algo + "' is not built yet (available: sac-demo, sac)");
+  const auto algorithms = TrainAlgorithms();
+  if (std::find(algorithms.begin(), algorithms.end(), options.algo) == algorithms.end()) {
+    return Status::Error("train: --algo '" + options.algo + "' is not built yet (available: sac-demo, sac, cql)");
   }
+  const bool offline = options.algo == "cql";
+  if (offline && options.sac.cql_weight <= 0.0) return Status::Error("train: --algo cql needs --cql-weight > 0");
+  if (offline && options.updates_per_episode < 1) return Status::Error("train: --updates-per-episode must be at least 1");
   if (options.out.empty()) return Status::Error("train: --out is required");
   if (options.episodes < 1) return Status::Error("train: --episodes must be at least 1");
   if (options.batch < 1 || options.replay_capacity < options.batch) {
@@ -237,8 +246,9 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   if (!scenarios.ok()) return scenarios.status();
 
   std::unique_ptr<DemoDataset> demos;
-  if (options.algo == "sac-demo") {
-    if (options.demos.empty()) return Status::Error("train: --algo sac-demo needs --demos FILE (make one with carrot collect)");
+  if (options.algo == "sac-demo" || offline) {
+    if (options.demos.empty())
+      return Status::Error("train: --algo " + options.algo + " needs --demos FILE (make one with carrot collect)");
     auto read = ReadDemonstrations(options.demos);
     if (!read.ok()) return read.status();
     demos = std::make_unique<DemoDataset>(std::move(read).value());
@@ -303,11 +313,50 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     return learn::WritePolicyFile(options.out / "policy.pt", agent, meta.dump());
   };
 
+  // One gradient step on a batch with demonstration share rho, logged every log_every_updates.
+  auto update = [&](double rho) {
+    const learn::Batch batch = learn::SampleBatch(buffer, demos.get(), rho, options.batch, *scenarios, rng);
+    const learn::SacLosses l = agent.Update(batch);
+    ++state.updates;
+    sum.critic += l.critic;
+    sum.actor += l.actor;
+    sum.alpha_loss += l.alpha_loss;
+    sum.q_mean += l.q_mean;
+    sum.log_prob += l.log_prob;
+    sum.conservative += l.conservative;
+    ++summed;
+    if (state.updates % options.log_every_updates != 0) return;
+    nlohmann::json line;
+    line["update"] = state.updates;
+    line["episode"] = state.episode;
+    line["critic_loss"] = sum.critic / summed;
+    line["actor_loss"] = sum.actor / summed;
+    line["alpha_loss"] = sum.alpha_loss / summed;
+    line["alpha"] = l.alpha;
+    line["q_mean"] = sum.q_mean / summed;
+    line["log_prob"] = sum.log_prob / summed;
+    if (offline) line["conservative_gap"] = sum.conservative / summed;
+    line["rho"] = rho;
+    line["demo_rows"] = batch.demonstrations;
+    loss_out << line.dump() << "\n";
+    sum = {};
+    summed = 0;
+  };
+
   while (state.episode < options.episodes) {
     const int index = rng.UniformInt(0, static_cast<int>(scenarios->size()) - 1);
     const uint64_t episode_seed = MixSeed(options.seed, static_cast<uint64_t>(state.episode));
     const double rho = DemoFraction(static_cast<int>(state.episode), options);
+    if (offline) {
+      for (int u = 0; u < options.updates_per_episode; ++u) update(rho);
+    }
     env.Reset((*scenarios)[index], episode_seed);
+    while (offline && !env.done()) {  // evaluation only: nothing is stored or learned
+      const Observation& observation = env.observation();
+      const auto a = agent.Act(learn::GridTensor(observation.grid), learn::ScalarTensor(observation.scalars), true);
+      env.Step(learn::ActionFromNormalised(a[0], a[1]));
+      ++state.env_steps;
+    }
     while (!env.done()) {
       const Observation& observation = env.observation();
       std::array<float, 2> a;
@@ -331,31 +380,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
       const int available = buffer.size() + (demos ? demos->size() : 0);
       while (state.update_credit >= 1.0 && available >= options.batch) {
         state.update_credit -= 1.0;
-        const learn::Batch batch = learn::SampleBatch(buffer, demos.get(), rho, options.batch, *scenarios, rng);
-        const learn::SacLosses l = agent.Update(batch);
-        ++state.updates;
-        sum.critic += l.critic;
-        sum.actor += l.actor;
-        sum.alpha_loss += l.alpha_loss;
-        sum.q_mean += l.q_mean;
-        sum.log_prob += l.log_prob;
-        ++summed;
-        if (state.updates % options.log_every_updates == 0) {
-          nlohmann::json line;
-          line["update"] = state.updates;
-          line["episode"] = state.episode;
-          line["critic_loss"] = sum.critic / summed;
-          line["actor_loss"] = sum.actor / summed;
-          line["alpha_loss"] = sum.alpha_loss / summed;
-          line["alpha"] = l.alpha;
-          line["q_mean"] = sum.q_mean / summed;
-          line["log_prob"] = sum.log_prob / summed;
-          line["rho"] = rho;
-          line["demo_rows"] = batch.demonstrations;
-          loss_out << line.dump() << "\n";
-          sum = {};
-          summed = 0;
-        }
+        update(rho);
       }
       if (state.update_credit >= 1.0) state.update_credit = 1.0;  // no backlog while the buffer fills
     }

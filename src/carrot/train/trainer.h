@@ -1,7 +1,9 @@
 #pragma once
-// `carrot train --algo sac-demo|sac` (SPEC 10): Soft Actor-Critic on the navigation env, with each
-// batch drawing a fraction rho of demonstrations (sac-demo) or none (sac). LibTorch stays behind
-// this header.
+// `carrot train --algo sac-demo|sac|cql` (SPEC 10): Soft Actor-Critic on the navigation env, with
+// each batch drawing a fraction rho of demonstrations (sac-demo) or none (sac); or offline CQL on
+// the demonstrations alone (cql), where each "episode" is `updates_per_episode` gradient steps
+// followed by one evaluation episode of the deterministic policy that trains nothing. LibTorch
+// stays behind this header.
 //
 // Run folder (--out):
 //   checkpoint.pt   networks, optimisers, entropy coefficient, replay buffer, RNG states and
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "carrot/core/status.h"
 #include "carrot/learn/config.h"
@@ -21,7 +24,7 @@
 namespace carrot::train {
 
 struct TrainOptions {
-  std::string algo = "sac-demo";        // sac-demo | sac
+  std::string algo = "sac-demo";        // sac-demo | sac | cql
   std::filesystem::path out;
   std::filesystem::path demos;          // demonstration file (sac-demo)
   int episodes = 10000;                 // SPEC 10
@@ -34,6 +37,7 @@ struct TrainOptions {
   int replay_capacity = 100000;         // SPEC 10
   int batch = 64;                       // SPEC 10
   double updates_per_step = 0.25;       // gradient updates per env step (ours; see docs/training.md)
+  int updates_per_episode = 13;         // cql: gradient steps per logged episode (SAC+demo made 134 455 in 10 000)
   int random_steps = 0;                 // uniform random actions first (default: 0 with demos, 2000 without)
   int checkpoint_every = 100;           // episodes
   int log_every_updates = 100;
@@ -45,6 +49,9 @@ struct TrainOptions {
 
   std::string ToJson() const;           // the settings that must match on --resume
 };
+
+// The algorithms Train knows.
+std::vector<std::string> TrainAlgorithms();
 
 // Demonstration share of the batch at `episode`.
 double DemoFraction(int episode, const TrainOptions& options);
