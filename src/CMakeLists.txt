@@ -29,6 +29,7 @@ target_link_libraries(carrot_lip PUBLIC carrot_core)
 
 add_library(carrot_mpc STATIC
   carrot/mpc/lmpc.cc
+  carrot/mpc/nmpc.cc
   carrot/mpc/qp_problem.cc
   carrot/mpc/alglib_qp.cc
   carrot/mpc/active_set_shortcut.cc

@@ -87,7 +87,7 @@ void AddRunCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   command->add_option("--planner", o->planner,
-                      "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC), policy (a trained policy, --policy FILE)");
+                      "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC), nmpc (nonlinear MPC toward the goal, IPOPT), policy (a trained policy, --policy FILE)");
   command->add_option("--policy", o->policy, "policy file for --planner policy (default: the committed policies/sac-demo/policy.pt)");
   command->add_flag("--stochastic", o->stochastic, "policy: sample actions instead of the deterministic mean");
   auto* suite = command->add_option("--suite", o->suite, "train, unseen, or a scenario file / folder");

@@ -13,6 +13,7 @@
 #include "carrot/eval/metrics.h"
 #include "carrot/learn/policy.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/mpc/nmpc.h"
 #include "carrot/core/angles.h"
 #include "carrot/planners/goal_direct.h"
 #include "carrot/planners/rrt_expert.h"
@@ -146,6 +147,26 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
     report.ipopt_lmpc_ms = ComputeTimingStats(alglib_ms);
     if (report.ipopt_lmpc_ms.median > 0) report.ipopt_ratio_median = report.ipopt_ms.median / report.ipopt_lmpc_ms.median;
     if (report.ipopt_lmpc_ms.mean > 0) report.ipopt_ratio_mean = report.ipopt_ms.mean / report.ipopt_lmpc_ms.mean;
+  }
+
+  // NMPC in the loop: goal-direct episodes driven by the NMPC, every solve timed (warm starts as
+  // they happen in an episode; the NMPC's inputs depend on its own earlier answers).
+  {
+    GoalDirectParams goal;
+    goal.name = "nmpc";
+    GoalDirectPlanner planner(goal);
+    Nmpc nmpc;
+    LipWalker walker;
+    EpisodeParams traced;
+    traced.record_trace = true;
+    const EpisodeRunner runner(traced);
+    std::vector<double> ms;
+    for (size_t i = 0; i < scenarios.size(); ++i) {
+      const EpisodeResult r = runner.Run(scenarios[i], planner, nmpc, walker, MixSeed(7, i));
+      for (const auto& solve : r.trace.solves) ms.push_back(solve.solve_us / 1000.0);
+      ++report.nmpc_episodes;
+    }
+    report.nmpc_ms = ComputeTimingStats(ms);
   }
 
   // Perception at every recorded solve state with 8 obstacles in the scene.
@@ -293,7 +314,8 @@ std::string BenchReportJson(const BenchReport& report) {
   json["batch_threads"] = report.batch_threads;
   json["rrt_plan_ms"] = StatsJson(report.rrt_plan_ms);
   json["expert_replan_ms"] = StatsJson(report.expert_replan_ms);
-  json["nmpc_ms"] = nullptr;   // the nonlinear MPC is not built yet
+  json["nmpc_ms"] = StatsJson(report.nmpc_ms);
+  json["nmpc_ms"]["episodes"] = report.nmpc_episodes;
   if (report.policy_ms.samples > 0) {
     json["policy_ms"] = StatsJson(report.policy_ms);
     json["policy_ms"]["policy"] = report.policy_path;
@@ -330,6 +352,7 @@ std::string BenchReportText(const BenchReport& report) {
   out.precision(3);
   row("RRT plan + shortcut", report.rrt_plan_ms, "ms");
   row("expert (re)plan, best of 8", report.expert_replan_ms, "ms");
+  row("NMPC solve (IPOPT, in the loop, " + std::to_string(report.nmpc_episodes) + " episodes)", report.nmpc_ms, "ms");
   if (report.policy_ms.samples > 0) row("policy inference (" + report.policy_path + ")", report.policy_ms, "ms");
   return out.str();
 }

@@ -44,6 +44,8 @@ struct BenchReport {
   int batch_threads = 0;
   TimingStats rrt_plan_ms;          // one OMPL RRT plan + shortcut from the start, unseen suite
   TimingStats expert_replan_ms;     // one expert (re)plan: best of `candidates` RRT plans
+  TimingStats nmpc_ms;              // every NMPC solve of closed-loop goal-direct NMPC episodes
+  int nmpc_episodes = 0;
   TimingStats policy_ms;            // policy inference, batch 1, one thread (samples = 0: no policy)
   std::string policy_path;
   std::string machine;

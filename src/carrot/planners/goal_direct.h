@@ -8,12 +8,13 @@ namespace carrot {
 struct GoalDirectParams {
   SubgoalParams subgoal;
   double max_turn_rate = 0.156 * 3.14159265358979323846;  // rad/s
+  std::string name = "lmpc";  // reported name (the NMPC baseline drives toward the goal with it too)
 };
 
 class GoalDirectPlanner final : public SubgoalPlanner {
  public:
   explicit GoalDirectPlanner(const GoalDirectParams& params = {}) : params_(params) {}
-  std::string name() const override { return "lmpc"; }
+  std::string name() const override { return params_.name; }
   void Reset(const Scenario& scenario, uint64_t) override { goal_ = scenario.goal; }
   SubgoalCommand Plan(const PlannerObservation& observation) override;
 

@@ -1,6 +1,7 @@
 #include "carrot/planners/registry.h"
 
 #include "carrot/learn/policy.h"
+#include "carrot/mpc/nmpc.h"
 #include "carrot/planners/goal_direct.h"
 
 namespace carrot {
@@ -21,12 +22,13 @@ SubgoalParams SubgoalParamsFor(const StackOptions& options) {
   return subgoal;
 }
 
-std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc", "policy"}; }
+std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc", "nmpc", "policy"}; }
 std::vector<std::string> WalkerNames() { return {"lip"}; }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options) {
-  if (name == "lmpc") {
+  if (name == "lmpc" || name == "nmpc") {  // both drive toward the goal; the NMPC picks its own turns
     GoalDirectParams params;
+    params.name = name;
     params.subgoal = SubgoalParamsFor(options);
     return std::unique_ptr<SubgoalPlanner>(std::make_unique<GoalDirectPlanner>(params));
   }
@@ -44,7 +46,7 @@ StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, c
 }
 
 StatusOr<std::unique_ptr<FootstepController>> MakeController(const std::string& planner, const StackOptions& options) {
-  (void)planner;
+  if (planner == "nmpc") return std::unique_ptr<FootstepController>(std::make_unique<Nmpc>(options.nmpc, options.lip));
   return std::unique_ptr<FootstepController>(std::make_unique<Lmpc>(options.lmpc, options.lip));
 }
 

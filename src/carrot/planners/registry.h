@@ -6,6 +6,7 @@
 
 #include "carrot/core/status.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/mpc/nmpc.h"
 #include "carrot/planners/rrt_expert.h"
 #include "carrot/planners/subgoal_planner.h"
 #include "carrot/sim/lip_walker.h"
@@ -14,6 +15,7 @@ namespace carrot {
 
 struct StackOptions {
   LmpcParams lmpc;
+  NmpcParams nmpc;          // for --planner nmpc
   LipParams lip;
   DisturbanceParams disturbances;
   RrtParams rrt;            // for --planner rrt-lmpc
