@@ -64,6 +64,7 @@ add_library(carrot_learn STATIC
   carrot/learn/squashed_gaussian.cc
   carrot/learn/replay.cc
   carrot/learn/sac.cc
+  carrot/learn/ppo.cc
   carrot/learn/policy.cc)
 target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # LibTorch's headers trip GCC 12's -Wextra in many places.
@@ -82,7 +83,9 @@ add_library(carrot_data STATIC
 target_link_libraries(carrot_data PUBLIC carrot_planners carrot_dataset)
 
 add_library(carrot_train STATIC
-  carrot/train/trainer.cc)
+  carrot/train/trainer.cc
+  carrot/train/run_common.cc
+  carrot/train/ppo_trainer.cc)
 target_link_libraries(carrot_train PUBLIC carrot_learn carrot_planners PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(carrot_train PRIVATE -Wno-unused-parameter)
 

@@ -9,6 +9,7 @@
 #include "carrot/data/collect.h"
 #include "carrot/learn/networks.h"
 #include "carrot/learn/policy.h"
+#include "carrot/learn/ppo.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/sac.h"
 #include "carrot/learn/squashed_gaussian.h"
@@ -198,6 +199,34 @@ TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
   EXPECT_LT(cql_gap, sac_gap - 1.0) << "SAC gap " << sac_gap << ", CQL gap " << cql_gap;
 }
 
+TEST(Ppo, GaeMatchesAHandComputedSequence) {
+  // Episode 1: three steps, the last a time-out bootstrapping from V = 2; episode 2: one
+  // terminal step. gamma 0.9, lambda 0.5.
+  const std::vector<double> rewards = {1, 0, 2, 5}, values = {0.5, 1, 1.5, 1};
+  const std::vector<double> next_values = {1, 1.5, 2, 0};
+  const std::vector<uint8_t> terminal = {0, 0, 0, 1}, end = {0, 0, 1, 1};
+  const auto a = learn::ComputeGae(rewards, values, next_values, terminal, end, 0.9, 0.5);
+  const double d2 = 2 + 0.9 * 2 - 1.5;       // 2.3
+  const double d1 = 0 + 0.9 * 1.5 - 1;       // 0.35
+  const double d0 = 1 + 0.9 * 1 - 0.5;       // 1.4
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_NEAR(a[3], 5 - 1, 1e-12);           // terminal: no bootstrap, no carry-over across episodes
+  EXPECT_NEAR(a[2], d2, 1e-12);
+  EXPECT_NEAR(a[1], d1 + 0.45 * d2, 1e-12);
+  EXPECT_NEAR(a[0], d0 + 0.45 * (d1 + 0.45 * d2), 1e-12);
+}
+
+TEST(Ppo, ClippedLossOnConstructedRatios) {
+  // ratios 1.5, 0.5, 1.5, 0.5 with advantages +1, +1, -1, -1 and eps 0.2:
+  // min(r A, clip(r) A) = 1.2, 0.5, -1.5, -0.8 -> loss = -mean = 0.15.
+  const torch::Tensor log_ratio = torch::log(torch::tensor({1.5f, 0.5f, 1.5f, 0.5f}));
+  const torch::Tensor advantages = torch::tensor({1.0f, 1.0f, -1.0f, -1.0f});
+  EXPECT_NEAR(learn::ClippedPolicyLoss(log_ratio, advantages, 0.2).item<double>(), -(1.2 + 0.5 - 1.5 - 0.8) / 4, 1e-6);
+  // Inside the clip range the loss is the plain surrogate.
+  const torch::Tensor near = torch::log(torch::tensor({1.1f, 0.9f}));
+  EXPECT_NEAR(learn::ClippedPolicyLoss(near, torch::tensor({2.0f, -1.0f}), 0.2).item<double>(), -(2.2 - 0.9) / 2, 1e-6);
+}
+
 train::TrainOptions TinyRun(const fs::path& out, const fs::path& suite, const fs::path& demos, int episodes) {
   train::TrainOptions o;
   o.out = out;
@@ -308,6 +337,39 @@ TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
   train::TrainOptions no_demos = options(TempFolder("cql-no-demos"));
   no_demos.demos.clear();
   EXPECT_NE(train::Train(no_demos).message().find("needs --demos"), std::string::npos);
+}
+
+TEST(Training, PpoRunsWholeEpisodesAndResumesBitIdentically) {
+  const fs::path straight = TempFolder("ppo-straight"), stopped = TempFolder("ppo-stopped");
+  auto options = [&](const fs::path& out) {
+    train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 6);
+    o.algo = "ppo";
+    o.demos.clear();
+    o.ppo.network = o.sac.network;
+    o.ppo.envs = 2;
+    o.ppo.rollout_steps = 10;
+    o.ppo.minibatch = 8;
+    o.ppo.epochs = 2;
+    return o;
+  };
+  ASSERT_TRUE(train::Train(options(straight)).ok());
+  train::TrainOptions first = options(stopped);
+  first.stop_after = 2;
+  ASSERT_TRUE(train::Train(first).ok());
+  train::TrainOptions resumed = options(stopped);
+  resumed.resume = true;
+  const Status status = train::Train(resumed);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(PolicyParameters(straight / "policy.pt", first.ppo.network),
+            PolicyParameters(stopped / "policy.pt", first.ppo.network));
+  const auto lines = Lines(straight / "episodes.jsonl");
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(Lines(stopped / "episodes.jsonl").size(), 6u);
+  const auto losses = Lines(straight / "losses.jsonl");
+  ASSERT_FALSE(losses.empty());
+  const auto loss = nlohmann::json::parse(losses.front());
+  EXPECT_GE(loss["transitions"].get<int>(), 10);  // at least rollout_steps, whole episodes
+  EXPECT_TRUE(std::isfinite(loss["policy_loss"].get<double>()));
 }
 
 TEST(Training, MismatchedCorruptAndExistingCheckpointsAreRefused) {

@@ -25,7 +25,7 @@ actor, for run --planner policy), config.json, episodes.jsonl (one line per epis
 losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto o = std::make_shared<train::TrainOptions>();
   auto random_steps = std::make_shared<int>(-1);
-  command->add_option("--algo", o->algo, "sac-demo (default), sac, or cql (offline on --demos)")
+  command->add_option("--algo", o->algo, "sac-demo (default), sac, cql (offline on --demos) or ppo")
       ->check(CLI::IsMember(train::TrainAlgorithms()));
   command->add_option("--out", o->out, "run folder")->required();
   command->add_option("--demos", o->demos, "demonstration file from carrot collect (sac-demo)");
@@ -58,6 +58,9 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "cql: gradient steps per logged episode (default 13; 10 000 episodes then make about as many "
                       "steps as sac-demo)")
       ->check(CLI::Range(1, 100000));
+  command->add_option("--ppo-envs", o->ppo.envs, "ppo: envs of the rollout batch (default 8)")->check(CLI::Range(1, 256));
+  command->add_option("--rollout-steps", o->ppo.rollout_steps, "ppo: transitions per update, whole episodes (default 2048)")
+      ->check(CLI::Range(1, 10000000));
   command->add_flag("--quiet", o->quiet, "no progress lines");
   command->callback([o, random_steps, cql_weight]() {
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);

@@ -38,4 +38,23 @@ struct SacConfig {
   std::string ToJson() const;
 };
 
+// PPO (SPEC 10 baseline): clipped surrogate, GAE, the same network structure, rollouts from a
+// batch of envs. Values are ours (common PPO defaults) unless noted.
+struct PpoConfig {
+  double gamma = 0.99;              // as SAC (SPEC 10)
+  double gae_lambda = 0.95;
+  double clip = 0.2;                // epsilon of the clipped ratio
+  double learning_rate = 3e-4;      // Adam, actor and value together
+  int envs = 8;                     // envs of the rollout batch
+  int rollout_steps = 2048;         // transitions per update (whole episodes: at least this many)
+  int epochs = 10;                  // passes over a rollout
+  int minibatch = 256;
+  double value_coefficient = 0.5;
+  double entropy_coefficient = 1e-3;  // on the pre-tanh Gaussian's entropy
+  double max_grad_norm = 0.5;
+  NetworkConfig network;
+
+  std::string ToJson() const;
+};
+
 }  // namespace carrot::learn

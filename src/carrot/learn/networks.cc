@@ -82,6 +82,15 @@ torch::Tensor CriticImpl::Values(const torch::Tensor& features, const torch::Ten
   return head_(torch::cat({repeated, actions}, 2).reshape({batch * count, -1})).reshape({batch, count});
 }
 
+ValueNetImpl::ValueNetImpl(const NetworkConfig& config) {
+  encoder_ = register_module("encoder", Encoder(config));
+  head_ = register_module("head", Head(config.features + kScalarInputs, config, 1));
+}
+
+torch::Tensor ValueNetImpl::forward(const torch::Tensor& grid, const torch::Tensor& scalars) {
+  return head_(torch::cat({encoder_(grid), scalars}, 1));
+}
+
 void SoftUpdate(torch::nn::Module& target, const torch::nn::Module& source, double tau) {
   torch::NoGradGuard no_grad;
   auto target_parameters = target.parameters();

@@ -81,6 +81,18 @@ class CriticImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Critic);
 
+// State value V(s) for PPO: the critic's structure without the action input.
+class ValueNetImpl : public torch::nn::Module {
+ public:
+  explicit ValueNetImpl(const NetworkConfig& config);
+  torch::Tensor forward(const torch::Tensor& grid, const torch::Tensor& scalars);  // [B, 1]
+
+ private:
+  Encoder encoder_{nullptr};
+  Head head_{nullptr};
+};
+TORCH_MODULE(ValueNet);
+
 // Copies parameters: target = tau * source + (1 - tau) * target (tau = 1: hard copy).
 void SoftUpdate(torch::nn::Module& target, const torch::nn::Module& source, double tau);
 

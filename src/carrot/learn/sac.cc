@@ -194,6 +194,11 @@ void SacAgent::Load(torch::serialize::InputArchive& archive) {
 }
 
 Status WritePolicyFile(const std::filesystem::path& path, SacAgent& agent, const std::string& metadata_json) {
+  return WritePolicyFile(path, agent.actor(), agent.config().network, metadata_json);
+}
+
+Status WritePolicyFile(const std::filesystem::path& path, Actor& policy, const NetworkConfig& network,
+                       const std::string& metadata_json) {
   std::error_code error;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), error);
   const std::filesystem::path temporary = TemporarySibling(path);
@@ -201,10 +206,10 @@ Status WritePolicyFile(const std::filesystem::path& path, SacAgent& agent, const
     torch::serialize::OutputArchive archive;
     archive.write("format", c10::IValue(std::string(kPolicyFormat)));
     archive.write("format_version", c10::IValue(static_cast<int64_t>(kPolicyFormatVersion)));
-    archive.write("network", c10::IValue(agent.config().network.ToJson()));
+    archive.write("network", c10::IValue(network.ToJson()));
     archive.write("metadata", c10::IValue(metadata_json));
     torch::serialize::OutputArchive actor;
-    agent.actor()->save(actor);
+    policy->save(actor);
     archive.write("actor", actor);
     archive.save_to(temporary.string());
   } catch (const std::exception& e) {

@@ -68,5 +68,8 @@ class SacAgent {
 
 // Writes the actor as a policy file (policy.h), atomically.
 Status WritePolicyFile(const std::filesystem::path& path, SacAgent& agent, const std::string& metadata_json);
+// Any algorithm's actor (PPO's too).
+Status WritePolicyFile(const std::filesystem::path& path, Actor& policy, const NetworkConfig& network,
+                       const std::string& metadata_json);
 
 }  // namespace carrot::learn

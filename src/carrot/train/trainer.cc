@@ -1,5 +1,7 @@
 #include "carrot/train/trainer.h"
 
+#include "carrot/train/run_common.h"
+
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -30,7 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kCheckpointFormat = "carrot-checkpoint";
 constexpr int64_t kCheckpointVersion = 1;
-constexpr int kWindow = 100;  // episodes in the moving success rate
 
 // Everything a run carries from one episode to the next.
 struct RunState {
@@ -93,19 +94,6 @@ Status SaveCheckpoint(const fs::path& path, const std::string& config, const Run
     return Status::Error(path.string() + ": cannot write the checkpoint (" + std::string(e.what()).substr(0, 200) + ")");
   }
   return CommitTemporary(temporary, path);
-}
-
-// Names the first setting that differs between two config JSON objects.
-std::string FirstDifference(const std::string& saved, const std::string& current) {
-  const auto a = nlohmann::json::parse(saved), b = nlohmann::json::parse(current);
-  for (auto it = b.begin(); it != b.end(); ++it) {
-    if (!a.contains(it.key())) return it.key() + " (missing in the checkpoint)";
-    if (a[it.key()] != it.value()) return it.key() + " (checkpoint " + a[it.key()].dump() + ", now " + it.value().dump() + ")";
-  }
-  for (auto it = a.begin(); it != a.end(); ++it) {
-    if (!b.contains(it.key())) return it.key() + " (only in the checkpoint)";
-  }
-  return "";
 }
 
 Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState* state, learn::SacAgent& agent,
@@ -179,23 +167,6 @@ Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState*
   return Status::Ok();
 }
 
-// Keeps the lines of a JSON-lines log whose `key` is below `limit` (a resumed run rewrites
-// what the killed run logged after its last checkpoint).
-Status TruncateLog(const fs::path& path, const std::string& key, int64_t limit) {
-  if (!fs::exists(path)) return Status::Ok();
-  std::ifstream in(path);
-  std::string kept, line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    try {
-      if (nlohmann::json::parse(line).at(key).get<int64_t>() < limit) kept += line + "\n";
-    } catch (const std::exception&) {
-      break;  // a line cut by the kill: drop it and what follows
-    }
-  }
-  return WriteFileAtomically(path, kept);
-}
-
 }  // namespace
 
 std::string TrainOptions::ToJson() const {
@@ -213,12 +184,16 @@ std::string TrainOptions::ToJson() const {
   json["random_steps"] = random_steps;
   json["max_steps"] = max_steps;
   if (algo == "cql") json["updates_per_episode"] = updates_per_episode;  // absent for SAC: old checkpoints resume
-  json["sac"] = nlohmann::json::parse(sac.ToJson());
+  if (algo == "ppo") {
+    json["ppo"] = nlohmann::json::parse(ppo.ToJson());
+  } else {
+    json["sac"] = nlohmann::json::parse(sac.ToJson());
+  }
   json["demos"] = demos.filename().string();
   return json.dump();
 }
 
-std::vector<std::string> TrainAlgorithms() { return {"sac-demo", "sac", "cql"}; }
+std::vector<std::string> TrainAlgorithms() { return {"sac-demo", "sac", "cql", "ppo"}; }
 
 double DemoFraction(int episode, const TrainOptions& options) {
   if (options.algo == "cql") return 1.0;  // offline: demonstrations only
@@ -232,7 +207,7 @@ double DemoFraction(int episode, const TrainOptions& options) {
 Status Train(const TrainOptions& options, const TrainCallback& progress) {
   const auto algorithms = TrainAlgorithms();
   if (std::find(algorithms.begin(), algorithms.end(), options.algo) == algorithms.end()) {
-    return Status::Error("train: --algo '" + options.algo + "' is not built yet (available: sac-demo, sac, cql)");
+    return Status::Error("train: --algo '" + options.algo + "' is not built yet (available: sac-demo, sac, cql, ppo)");
   }
   const bool offline = options.algo == "cql";
   if (offline && options.sac.cql_weight <= 0.0) return Status::Error("train: --algo cql needs --cql-weight > 0");
@@ -255,16 +230,10 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     if (demos->size() == 0) return Status::Error(options.demos.string() + ": no transitions");
   }
 
+  if (Status prepared = PrepareRunFolder(options); !prepared.ok()) return prepared;
+  if (options.algo == "ppo") return TrainPpo(options, scenarios.value(), progress);
   const fs::path checkpoint = options.out / "checkpoint.pt";
-  if (!options.resume && fs::exists(checkpoint)) {
-    return Status::Error(checkpoint.string() + " exists: pass --resume to continue it, or choose another --out");
-  }
-  if (options.resume && !fs::exists(checkpoint)) {
-    return Status::Error(checkpoint.string() + ": nothing to resume");
-  }
   std::error_code error;
-  fs::create_directories(options.out, error);
-  if (error) return Status::Error(options.out.string() + ": cannot create (" + error.message() + ")");
 
   learn::SetTorchThreads(options.threads);
   const std::string config = options.ToJson();
@@ -280,14 +249,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   } else {
     for (const fs::path& log : {episodes_log, losses_log}) fs::remove(log, error);
   }
-  {
-    nlohmann::json full = nlohmann::json::parse(config);
-    full["carrot_version"] = kVersion;
-    full["demos_path"] = options.demos.string();
-    full["checkpoint_every"] = options.checkpoint_every;
-    full["threads"] = options.threads;
-    if (Status s = WriteFileAtomically(options.out / "config.json", full.dump(2)); !s.ok()) return s;
-  }
+  if (Status s = WriteRunConfig(options, config); !s.ok()) return s;
   std::ofstream episode_out(episodes_log, std::ios::app), loss_out(losses_log, std::ios::app);
 
   Lmpc lmpc;

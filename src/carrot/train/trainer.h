@@ -24,7 +24,7 @@
 namespace carrot::train {
 
 struct TrainOptions {
-  std::string algo = "sac-demo";        // sac-demo | sac | cql
+  std::string algo = "sac-demo";        // sac-demo | sac | cql | ppo
   std::filesystem::path out;
   std::filesystem::path demos;          // demonstration file (sac-demo)
   int episodes = 10000;                 // SPEC 10
@@ -46,6 +46,7 @@ struct TrainOptions {
   int stop_after = 0;                   // > 0: checkpoint and return after this many episodes in this call
   bool quiet = false;
   learn::SacConfig sac;
+  learn::PpoConfig ppo;                 // --algo ppo
 
   std::string ToJson() const;           // the settings that must match on --resume
 };

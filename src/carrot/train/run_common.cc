@@ -1,0 +1,84 @@
+#include "carrot/train/run_common.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "carrot/core/atomic_file.h"
+#include "carrot/core/version.h"
+
+namespace carrot::train {
+
+namespace fs = std::filesystem;
+
+// Names the first setting that differs between two config JSON objects.
+std::string FirstDifference(const std::string& saved, const std::string& current) {
+  const auto a = nlohmann::json::parse(saved), b = nlohmann::json::parse(current);
+  for (auto it = b.begin(); it != b.end(); ++it) {
+    if (!a.contains(it.key())) return it.key() + " (missing in the checkpoint)";
+    if (a[it.key()] != it.value()) return it.key() + " (checkpoint " + a[it.key()].dump() + ", now " + it.value().dump() + ")";
+  }
+  for (auto it = a.begin(); it != a.end(); ++it) {
+    if (!b.contains(it.key())) return it.key() + " (only in the checkpoint)";
+  }
+  return "";
+}
+
+// Keeps the lines of a JSON-lines log whose `key` is below `limit` (a resumed run rewrites
+// what the killed run logged after its last checkpoint).
+Status TruncateLog(const fs::path& path, const std::string& key, int64_t limit) {
+  if (!fs::exists(path)) return Status::Ok();
+  std::ifstream in(path);
+  std::string kept, line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    try {
+      if (nlohmann::json::parse(line).at(key).get<int64_t>() < limit) kept += line + "\n";
+    } catch (const std::exception&) {
+      break;  // a line cut by the kill: drop it and what follows
+    }
+  }
+  return WriteFileAtomically(path, kept);
+}
+
+
+Status PrepareRunFolder(const TrainOptions& options) {
+  const fs::path checkpoint = options.out / "checkpoint.pt";
+  if (!options.resume && fs::exists(checkpoint)) {
+    return Status::Error(checkpoint.string() + " exists: pass --resume to continue it, or choose another --out");
+  }
+  if (options.resume && !fs::exists(checkpoint)) return Status::Error(checkpoint.string() + ": nothing to resume");
+  std::error_code error;
+  fs::create_directories(options.out, error);
+  if (error) return Status::Error(options.out.string() + ": cannot create (" + error.message() + ")");
+  return Status::Ok();
+}
+
+Status WriteRunConfig(const TrainOptions& options, const std::string& config) {
+  nlohmann::json full = nlohmann::json::parse(config);
+  full["carrot_version"] = kVersion;
+  full["demos_path"] = options.demos.string();
+  full["checkpoint_every"] = options.checkpoint_every;
+  full["threads"] = options.threads;
+  return WriteFileAtomically(options.out / "config.json", full.dump(2));
+}
+
+void OutcomeWindow::Add(bool succeeded, double episode_reward) {
+  success.push_back(succeeded ? 1 : 0);
+  reward.push_back(episode_reward);
+  if (static_cast<int>(success.size()) > kWindow) success.pop_front();
+  if (static_cast<int>(reward.size()) > kWindow) reward.pop_front();
+}
+
+double OutcomeWindow::SuccessRate() const {
+  double sum = 0.0;
+  for (int s : success) sum += s;
+  return success.empty() ? 0.0 : sum / success.size();
+}
+
+double OutcomeWindow::MeanReward() const {
+  double sum = 0.0;
+  for (double r : reward) sum += r;
+  return reward.empty() ? 0.0 : sum / reward.size();
+}
+
+}  // namespace carrot::train
