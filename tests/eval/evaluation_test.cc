@@ -62,7 +62,7 @@ TEST(Evaluation, ResolvesPlannersAlgorithmsFoldersFilesAndNames) {
   EXPECT_NE(unknown.error.find("unknown method 'teleport'"), std::string::npos) << unknown.error;
 
   const auto defaults = DefaultMethods(policies.string());
-  EXPECT_EQ(defaults, (std::vector<std::string>{"lmpc", "rrt-lmpc", "sac-demo"}));
+  EXPECT_EQ(defaults, (std::vector<std::string>{"lmpc", "rrt-lmpc", "nmpc", "sac-demo"}));
 }
 
 TEST(Evaluation, RunJsonRoundTripsTheEpisodes) {

@@ -41,6 +41,7 @@ struct EvaluateOptions {
   double trace_dt = 0.05;
   bool no_figures = false;
   bool quiet = false;
+  bool resume = false;  // reuse finished runs/<method>-<suite>.json of an interrupted evaluation
 };
 
 std::vector<std::string> SplitList(const std::string& text) {
@@ -113,6 +114,20 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
   if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
   if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
 
+  if (o.resume && fs::is_regular_file(run_file)) {
+    std::ifstream file(run_file);
+    std::stringstream text;
+    text << file.rdbuf();
+    auto episodes = ParseRunJson(text.str(), run_file.string());
+    if (episodes.ok() && static_cast<int>(episodes->size()) == total) {
+      result.episodes = std::move(episodes.value());
+      result.summary = Summarise(result.episodes, method.name, suite.name);
+      if (!o.quiet)
+        std::fprintf(stderr, "carrot evaluate:   %s on %s: reused %s (--resume)\n", method.name.c_str(),
+                     suite.name.c_str(), run_file.string().c_str());
+      return result;
+    }
+  }
   const fs::path partial = run_file.string() + ".tmp";
   int successes = 0, next_report = 1;
   std::string last_error;
@@ -213,6 +228,7 @@ figures/*.png and *.svg, report.html.)");
   command->add_option("--runs", o->runs, "comma-separated extra training-run folders for the training curves");
   command->add_option("--trace-dt", o->trace_dt, "spacing of the stored CoM path samples, s (default 0.05)")->check(CLI::PositiveNumber);
   command->add_flag("--no-figures", o->no_figures, "tables only (no Python)");
+  command->add_flag("--resume", o->resume, "reuse the (method, suite) runs an interrupted evaluation in --out finished");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   const std::string command_line = CommandLine(argc, argv);
   command->callback([o, command_line]() {
