@@ -295,9 +295,10 @@ std::string EvaluationMarkdown(const Evaluation& e) {
     out << "| " << method.name << " | " << Ms(totals.solve_us, totals.solves) << " | " << totals.solves << " | "
         << Ms(totals.plan_us, totals.plan_calls) << " | " << totals.plan_calls << " |\n";
   }
-  out << "\nThe MPC column is the footstep controller (the LMPC under every planner so far); the planner column is "
-         "the subgoal choice once per step: policy inference with its observation for learned methods, the RRT "
-         "expert's (re)plans and path following for rrt-lmpc, the goal itself for lmpc.\n";
+  out << "\nThe MPC column is the footstep controller's solve (IPOPT for nmpc, the LMPC for every other method); "
+         "the planner column is the subgoal choice once per step: policy inference with its observation for learned "
+         "methods, the RRT expert's (re)plans and path following for rrt-lmpc, the goal itself for lmpc and nmpc. "
+         "`carrot bench` times them on an otherwise idle core.\n";
 
   bool any_failed = false;
   for (const auto& r : e.results) any_failed |= !r.ok();
