@@ -51,7 +51,7 @@ struct PpoConfig {
   int minibatch = 256;
   double value_coefficient = 0.5;
   double entropy_coefficient = 1e-3;  // on the pre-tanh Gaussian's entropy
-  double max_grad_norm = 0.5;
+  double max_grad_norm = 0.5;       // per network (actor and value clipped separately)
   NetworkConfig network;
 
   std::string ToJson() const;

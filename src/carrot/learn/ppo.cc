@@ -111,7 +111,9 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
   const torch::Tensor all_returns = from(returns, {n, 1});
   const torch::Tensor all_advantages = from(advantage_f, {n, 1});
   const torch::Tensor all_old = from(old_log_prob, {n, 1});
-  std::vector<torch::Tensor> parameters = optimizer_->param_groups()[0].params();
+  // Each network's gradient is clipped on its own: the value loss (returns reach 100+) would
+  // otherwise dominate a joint norm and shrink the policy's steps to nothing.
+  const std::vector<torch::Tensor> actor_parameters = actor_->parameters(), value_parameters = value_->parameters();
   const double half_log_two_pi_e = 0.5 * std::log(2.0 * M_PI * M_E);
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
     const torch::Tensor order = torch::randperm(n, generator_, torch::kInt64);
@@ -130,7 +132,8 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
           policy_loss + config_.value_coefficient * value_loss - config_.entropy_coefficient * entropy;
       optimizer_->zero_grad();
       loss.backward();
-      torch::nn::utils::clip_grad_norm_(parameters, config_.max_grad_norm);
+      torch::nn::utils::clip_grad_norm_(actor_parameters, config_.max_grad_norm);
+      torch::nn::utils::clip_grad_norm_(value_parameters, config_.max_grad_norm);
       optimizer_->step();
       torch::NoGradGuard no_grad;
       losses.policy += policy_loss.item<double>();
