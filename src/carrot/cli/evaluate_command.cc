@@ -85,6 +85,22 @@ std::string PythonInterpreter() {
   return "python3";
 }
 
+// Reads a finished run's JSON into `result` (episodes and summary); refuses a file that does not
+// hold exactly `total` episodes.
+Status LoadRunFile(const fs::path& run_file, int total, MethodResult* result) {
+  std::ifstream file(run_file);
+  std::stringstream text;
+  text << file.rdbuf();
+  auto episodes = ParseRunJson(text.str(), run_file.string());
+  if (!episodes.ok()) return episodes.status();
+  if (static_cast<int>(episodes->size()) != total)
+    return Status::Error(run_file.string() + ": " + std::to_string(episodes->size()) + " episodes, expected " +
+                         std::to_string(total));
+  result->episodes = std::move(episodes.value());
+  result->summary = Summarise(result->episodes, result->method, result->suite);
+  return Status::Ok();
+}
+
 MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const EvaluatedSuite& suite, int index,
                        int count) {
   MethodResult result;
@@ -106,6 +122,12 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
   fs::create_directories(run_file.parent_path(), ignored);
   fs::create_directories(traces, ignored);
 
+  if (o.resume && fs::is_regular_file(run_file) && LoadRunFile(run_file, total, &result).ok()) {
+    if (!o.quiet)
+      std::fprintf(stderr, "carrot evaluate:   %s on %s: reused %s (--resume)\n", method.name.c_str(),
+                   suite.name.c_str(), run_file.string().c_str());
+    return result;
+  }
   std::vector<std::string> argv = {SelfExecutable(), "run", "--planner", method.planner, "--suite", suite.source,
                                    "--trials", std::to_string(o.trials), "--seed", std::to_string(o.seed),
                                    "--walker", o.walker, "--max-steps", std::to_string(o.max_steps), "--json",
@@ -114,20 +136,6 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
   if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
   if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
 
-  if (o.resume && fs::is_regular_file(run_file)) {
-    std::ifstream file(run_file);
-    std::stringstream text;
-    text << file.rdbuf();
-    auto episodes = ParseRunJson(text.str(), run_file.string());
-    if (episodes.ok() && static_cast<int>(episodes->size()) == total) {
-      result.episodes = std::move(episodes.value());
-      result.summary = Summarise(result.episodes, method.name, suite.name);
-      if (!o.quiet)
-        std::fprintf(stderr, "carrot evaluate:   %s on %s: reused %s (--resume)\n", method.name.c_str(),
-                     suite.name.c_str(), run_file.string().c_str());
-      return result;
-    }
-  }
   const fs::path partial = run_file.string() + ".tmp";
   int successes = 0, next_report = 1;
   std::string last_error;
@@ -153,24 +161,11 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
   const ProcessResult process = RunProcess(argv, io);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (!process.ok()) {
-    result.error = !last_error.empty() ? last_error : "carrot run " + process.Describe();
-    if (process.signal) result.error = "carrot run " + process.Describe();
+    result.error = process.signal || last_error.empty() ? "carrot run " + process.Describe() : last_error;
     fs::remove(partial, ignored);
   } else {
     fs::rename(partial, run_file, ignored);
-    std::ifstream file(run_file);
-    std::stringstream text;
-    text << file.rdbuf();
-    auto episodes = ParseRunJson(text.str(), run_file.string());
-    if (!episodes.ok()) {
-      result.error = episodes.status().message();
-    } else if (static_cast<int>(episodes->size()) != total) {
-      result.error = run_file.string() + ": " + std::to_string(episodes->size()) + " episodes, expected " +
-                     std::to_string(total);
-    } else {
-      result.episodes = std::move(episodes.value());
-      result.summary = Summarise(result.episodes, method.name, suite.name);
-    }
+    if (const Status loaded = LoadRunFile(run_file, total, &result); !loaded.ok()) result.error = loaded.message();
   }
   if (!o.quiet) {
     if (result.ok()) {

@@ -50,10 +50,7 @@ Status SavePpoCheckpoint(const fs::path& path, const std::string& config, const 
     archive.write("updates", c10::IValue(state.updates));
     archive.write("rollouts", c10::IValue(state.rollouts));
     archive.write("rng", c10::IValue(rng.SaveState()));
-    std::vector<int64_t> success(state.window.success.begin(), state.window.success.end());
-    std::vector<double> reward(state.window.reward.begin(), state.window.reward.end());
-    archive.write("recent_success", torch::tensor(success, torch::kInt64));
-    archive.write("recent_reward", torch::tensor(reward, torch::kFloat64));
+    WriteWindow(archive, state.window);
     torch::serialize::OutputArchive ppo;
     agent.Save(ppo);
     archive.write("ppo", ppo);
@@ -90,12 +87,7 @@ Status LoadPpoCheckpoint(const fs::path& path, const std::string& config, PpoSta
     state->rollouts = value.toInt();
     archive.read("rng", value);
     if (!rng->LoadState(value.toStringRef())) return Status::Error(name + ": corrupt RNG state");
-    torch::Tensor success, reward;
-    archive.read("recent_success", success);
-    archive.read("recent_reward", reward);
-    state->window = OutcomeWindow{};
-    for (int64_t i = 0; i < success.numel(); ++i)
-      state->window.Add(success[i].item<int64_t>() != 0, reward[i].item<double>());
+    ReadWindow(archive, &state->window);
     torch::serialize::InputArchive ppo;
     archive.read("ppo", ppo);
     agent.Load(ppo);

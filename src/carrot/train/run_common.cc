@@ -1,5 +1,7 @@
 #include "carrot/train/run_common.h"
 
+#include <torch/torch.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -79,6 +81,21 @@ double OutcomeWindow::MeanReward() const {
   double sum = 0.0;
   for (double r : reward) sum += r;
   return reward.empty() ? 0.0 : sum / reward.size();
+}
+
+void WriteWindow(torch::serialize::OutputArchive& archive, const OutcomeWindow& window) {
+  const std::vector<int64_t> success(window.success.begin(), window.success.end());
+  const std::vector<double> reward(window.reward.begin(), window.reward.end());
+  archive.write("recent_success", torch::tensor(success, torch::kInt64));
+  archive.write("recent_reward", torch::tensor(reward, torch::kFloat64));
+}
+
+void ReadWindow(torch::serialize::InputArchive& archive, OutcomeWindow* window) {
+  torch::Tensor success, reward;
+  archive.read("recent_success", success);
+  archive.read("recent_reward", reward);
+  *window = OutcomeWindow{};
+  for (int64_t i = 0; i < success.numel(); ++i) window->Add(success[i].item<int64_t>() != 0, reward[i].item<double>());
 }
 
 }  // namespace carrot::train

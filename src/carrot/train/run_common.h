@@ -11,6 +11,11 @@
 #include "carrot/train/trainer.h"
 #include "carrot/world/scenario.h"
 
+namespace torch::serialize {
+class InputArchive;
+class OutputArchive;
+}  // namespace torch::serialize
+
 namespace carrot::train {
 
 inline constexpr int kWindow = 100;  // episodes in the moving success rate and mean reward
@@ -39,5 +44,9 @@ struct OutcomeWindow {
   double SuccessRate() const;
   double MeanReward() const;
 };
+
+// The window in a checkpoint (keys recent_success, recent_reward), shared by every trainer.
+void WriteWindow(torch::serialize::OutputArchive& archive, const OutcomeWindow& window);
+void ReadWindow(torch::serialize::InputArchive& archive, OutcomeWindow* window);
 
 }  // namespace carrot::train

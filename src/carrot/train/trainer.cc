@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -39,8 +38,7 @@ struct RunState {
   int64_t env_steps = 0;
   int64_t updates = 0;
   double update_credit = 0.0;
-  std::deque<int> recent_success;   // 1/0 for the last kWindow episodes
-  std::deque<double> recent_reward;
+  OutcomeWindow window;
 };
 
 Status SaveCheckpoint(const fs::path& path, const std::string& config, const RunState& state, learn::SacAgent& agent,
@@ -56,10 +54,7 @@ Status SaveCheckpoint(const fs::path& path, const std::string& config, const Run
     archive.write("updates", c10::IValue(state.updates));
     archive.write("update_credit", c10::IValue(state.update_credit));
     archive.write("rng", c10::IValue(rng.SaveState()));
-    std::vector<int64_t> success(state.recent_success.begin(), state.recent_success.end());
-    std::vector<double> reward(state.recent_reward.begin(), state.recent_reward.end());
-    archive.write("recent_success", torch::tensor(success, torch::kInt64));
-    archive.write("recent_reward", torch::tensor(reward, torch::kFloat64));
+    WriteWindow(archive, state.window);
     torch::serialize::OutputArchive sac;
     agent.Save(sac);
     archive.write("sac", sac);
@@ -124,13 +119,7 @@ Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState*
     state->update_credit = value.toDouble();
     archive.read("rng", value);
     if (!rng->LoadState(value.toStringRef())) return Status::Error(name + ": corrupt RNG state");
-    torch::Tensor success, reward;
-    archive.read("recent_success", success);
-    archive.read("recent_reward", reward);
-    state->recent_success.clear();
-    state->recent_reward.clear();
-    for (int64_t i = 0; i < success.numel(); ++i) state->recent_success.push_back(static_cast<int>(success[i].item<int64_t>()));
-    for (int64_t i = 0; i < reward.numel(); ++i) state->recent_reward.push_back(reward[i].item<double>());
+    ReadWindow(archive, &state->window);
     torch::serialize::InputArchive sac;
     archive.read("sac", sac);
     agent.Load(sac);
@@ -348,15 +337,8 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     }
 
     const EpisodeResult& r = env.result();
-    state.recent_success.push_back(r.outcome == Outcome::kSuccess ? 1 : 0);
-    state.recent_reward.push_back(r.reward);
-    if (static_cast<int>(state.recent_success.size()) > kWindow) state.recent_success.pop_front();
-    if (static_cast<int>(state.recent_reward.size()) > kWindow) state.recent_reward.pop_front();
-    double success_rate = 0.0, mean_reward = 0.0;
-    for (int s : state.recent_success) success_rate += s;
-    for (double v : state.recent_reward) mean_reward += v;
-    success_rate /= state.recent_success.size();
-    mean_reward /= state.recent_reward.size();
+    state.window.Add(r.outcome == Outcome::kSuccess, r.reward);
+    const double success_rate = state.window.SuccessRate(), mean_reward = state.window.MeanReward();
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
 
     nlohmann::json line;
