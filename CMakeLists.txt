@@ -28,6 +28,9 @@ find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 find_package(Torch REQUIRED)
+find_package(mujoco REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 

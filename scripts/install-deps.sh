@@ -17,6 +17,8 @@ PACKAGES=(
   libopenblas0-pthread     # fast BLAS for Eigen users and LibTorch
   libhdf5-dev              # demonstration datasets (HDF5, C++ API)
   libtorch-dev             # the learned subgoal policy (LibTorch 1.13)
+  libmujoco-dev libqhull-dev  # the full-body walker (MuJoCo 2.2; its CMake config names qhull's headers)
+  libosmesa6-dev liblodepng-dev  # offscreen frames of the full-body walker (software GL, PNG)
   python3-matplotlib       # figures (scripts/carrot_plot.py, compiled into carrot)
   python3-markdown         # tables of report.html
 )

@@ -70,13 +70,25 @@ target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIV
 # LibTorch's headers trip GCC 12's -Wextra in many places.
 target_compile_options(carrot_learn PRIVATE -Wno-unused-parameter)
 
+# MuJoCo (and OSMesa for offscreen frames) stays behind the full-body walker.
+set(CARROT_BIPED_MODEL ${PROJECT_SOURCE_DIR}/models/biped.xml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CARROT_BIPED_MODEL})
+file(READ ${CARROT_BIPED_MODEL} CARROT_BIPED_MODEL_TEXT)
+configure_file(carrot/body/biped_model.cc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/body/biped_model.cc @ONLY)
+add_library(carrot_body STATIC
+  carrot/body/mujoco_walker.cc
+  carrot/body/gait_check.cc
+  carrot/body/offscreen.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/body/biped_model.cc)
+target_link_libraries(carrot_body PUBLIC carrot_sim carrot_mpc PRIVATE mujoco::mujoco PkgConfig::OSMESA ${LODEPNG_LIBRARY})
+
 # OMPL stays behind the expert: only rrt_expert.cc sees its headers.
 add_library(carrot_planners STATIC
   carrot/planners/goal_direct.cc
   carrot/planners/rrt_expert.cc
   carrot/planners/registry.cc)
 target_include_directories(carrot_planners PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(carrot_planners PUBLIC carrot_sim PRIVATE carrot_learn ${OMPL_LIBRARIES})
+target_link_libraries(carrot_planners PUBLIC carrot_sim carrot_body PRIVATE carrot_learn ${OMPL_LIBRARIES})
 
 add_library(carrot_data STATIC
   carrot/data/collect.cc)
@@ -114,5 +126,6 @@ add_executable(carrot
   carrot/cli/common.cc
   carrot/cli/commands.cc
   carrot/cli/collect_command.cc
-  carrot/cli/train_command.cc)
+  carrot/cli/train_command.cc
+  carrot/cli/gait_command.cc)
 target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval carrot_data carrot_train CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

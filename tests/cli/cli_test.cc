@@ -72,6 +72,47 @@ TEST(Cli, RunJsonHasTheContractFields) {
   EXPECT_NEAR(json["success_rate"].get<double>(), 1.0, 1e-12);
 }
 
+TEST(Cli, MujocoWalkerRunsThePlannersAndWritesJointTrajectoriesAndFrames) {
+  const auto path = TempFile("mujoco.yaml", "name: m0\nstart: {x: 0, y: 0}\ngoal: {x: 3, y: 0}\n");
+  const auto out = std::filesystem::path(testing::TempDir()) / "mujoco-run";
+  const auto frames = std::filesystem::path(testing::TempDir()) / "mujoco-frames";
+  const CommandResult result =
+      RunCarrot("run --walker mujoco --planner lmpc --scenario " + path.string() + " --out " + out.string() +
+                    " --trace-dt 0.1 --frames " + frames.string() + " --frame-period 1 --quiet --json",
+                false);
+  ASSERT_EQ(result.exit_code, 0);
+  const nlohmann::json json = nlohmann::json::parse(result.output);
+  ASSERT_EQ(json["episodes"].size(), 1u);
+  EXPECT_EQ(json["episodes"][0]["outcome"], "success");  // 3 m straight ahead
+  std::ifstream trace(out / "m0-trial0.json");
+  const nlohmann::json episode = nlohmann::json::parse(trace);
+  ASSERT_TRUE(episode.contains("joints"));
+  EXPECT_EQ(episode["joints"]["names"].size(), 12u);
+  ASSERT_GT(episode["joints"]["t"].size(), 20u);  // one sample per 0.1 s
+  EXPECT_EQ(episode["joints"]["position_rad"][0].size(), 12u);
+  EXPECT_EQ(episode["joints"]["torque_nm"].size(), episode["joints"]["t"].size());
+  EXPECT_TRUE(std::filesystem::exists(frames / "frame-00000.png"));
+  EXPECT_TRUE(std::filesystem::exists(frames / "frame-00002.png"));  // t = 0, 1, 2 s at least
+  // --frames is for the full-body walker only; a bad model file names itself.
+  EXPECT_NE(RunCarrot("run --planner lmpc --scenario " + path.string() + " --frames " + frames.string(), true).exit_code, 0);
+  const CommandResult bad_model =
+      RunCarrot("run --walker mujoco --model no/such.xml --planner lmpc --scenario " + path.string(), true);
+  EXPECT_NE(bad_model.exit_code, 0);
+  EXPECT_NE(bad_model.output.find("no/such.xml"), std::string::npos) << bad_model.output;
+}
+
+TEST(Cli, GaitCheckReportsEveryRunAndFailsOnAFall) {
+  const CommandResult result = RunCarrot("gait-check --seeds 1 --duration 4 --json", false);
+  ASSERT_EQ(result.exit_code, 0);
+  const nlohmann::json json = nlohmann::json::parse(result.output);
+  ASSERT_EQ(json["runs"].size(), 2u);  // straight and turn
+  EXPECT_EQ(json["falls"], 0);
+  // Shoves far beyond what a footstep can catch make it fall and exit non-zero.
+  EXPECT_NE(RunCarrot("gait-check --seeds 1 --duration 4 --modes straight --push-probability 1 --push-magnitude 3", true)
+                .exit_code,
+            0);
+}
+
 TEST(Cli, ScenariosCommandIsDeterministic) {
   const auto a = std::filesystem::path(testing::TempDir()) / "suite_a";
   const auto b = std::filesystem::path(testing::TempDir()) / "suite_b";

@@ -7,12 +7,15 @@
 #include <iostream>
 #include <sstream>
 
+#include "carrot/body/mujoco_walker.h"
 #include "carrot/core/atomic_file.h"
 #include "carrot/eval/benchmarks.h"
 #include "carrot/eval/metrics.h"
 #include "carrot/eval/run_json.h"
 #include "carrot/eval/runner.h"
 #include "carrot/learn/policy.h"
+#include "carrot/planners/registry.h"
+#include "carrot/sim/episode.h"
 #include "carrot/sim/trajectory_io.h"
 #include "carrot/world/generator.h"
 #include "carrot/world/scenario_io.h"
@@ -37,6 +40,28 @@ std::string SummaryTable(const Summary& s) {
                 s.accumulated_reward.mean, s.accumulated_reward.std, s.collisions, s.falls, s.timeouts, s.mean_steps,
                 s.mean_success_time_s, s.solve_us.mean);
   return text;
+}
+
+// Replays trial 0 of `scenario` on one MuJoCo walker that renders as it goes.
+void RenderFirstEpisode(const Scenario& scenario, const RunRequest& request, const std::string& folder, double period,
+                        bool progress) {
+  MujocoWalkerParams params = request.stack.mujoco;
+  params.lip = request.stack.lip;
+  params.disturbances = request.stack.disturbances;
+  auto walker = MujocoWalker::Create(params);
+  auto planner = MakePlanner(request.planner, request.stack);
+  auto controller = MakeController(request.planner, request.stack);
+  if (!walker.ok()) Fail(walker.status().message());
+  if (!planner.ok()) Fail(planner.status().message());
+  if (!controller.ok()) Fail(controller.status().message());
+  if (Status recording = walker.value()->RecordFrames(folder, period); !recording.ok()) Fail(recording.message());
+  const EpisodeRunner runner(request.episode, request.reward);
+  const EpisodeResult result = runner.Run(scenario, *planner.value(), *controller.value(), *walker.value(),
+                                          MixSeed(request.seed, 0), 0);
+  if (progress) {
+    std::fprintf(stderr, "carrot: rendered %s (%s, %.1f s) as %d frames in %s\n", scenario.name.c_str(),
+                 OutcomeName(result.outcome), result.time_s, walker.value()->frames_written(), folder.c_str());
+  }
 }
 
 }  // namespace
@@ -83,6 +108,9 @@ void AddRunCommand(CLI::App& app) {
     bool quiet = false;
     int trace_trials = 1000;
     double trace_dt = 0.0;
+    std::string frames;
+    double frame_period = 0.1;
+    std::string model;
     RrtParams rrt;
   };
   auto o = std::make_shared<Options>();
@@ -95,7 +123,13 @@ void AddRunCommand(CLI::App& app) {
   auto* suite_dir = command->add_option("--suite-dir", o->suite_dir, "folder of scenario files");
   suite->excludes(scenario)->excludes(suite_dir);
   scenario->excludes(suite_dir);
-  command->add_option("--walker", o->walker, "walker: lip (embedded LIP simulator)");
+  command->add_option("--walker", o->walker,
+                      "walker: lip (embedded LIP simulator) or mujoco (full-body biped in MuJoCo, docs/mujoco.md)");
+  command->add_option("--model", o->model, "--walker mujoco: MJCF file (default: the embedded carrot biped)");
+  command->add_option("--frames", o->frames,
+                      "--walker mujoco: also render the first scenario's trial-0 episode offscreen, PNG frames into this folder");
+  command->add_option("--frame-period", o->frame_period, "with --frames: simulated seconds between frames (default 0.1)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--trials", o->trials, "full passes over the suite, each with its own seed")->check(CLI::Range(1, 1000));
   command->add_option("--seed", o->seed, "base seed");
   command->add_option("--threads", o->threads, "worker threads (default: all cores)");
@@ -129,9 +163,11 @@ void AddRunCommand(CLI::App& app) {
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     request.stack.rrt = o->rrt;
     request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
+    request.stack.mujoco.model_path = o->model;
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;
+    if (!o->frames.empty() && o->walker != "mujoco") Fail("run: --frames needs --walker mujoco");
 
     const bool progress = !o->quiet;
     auto results = RunSuite(scenarios.value(), request, [&](const EpisodeResult& e, int done, int total) {
@@ -155,6 +191,7 @@ void AddRunCommand(CLI::App& app) {
       if (!written.ok()) Fail(written.message());
       if (progress) std::fprintf(stderr, "carrot: wrote the trajectories and summary.json to %s\n", o->out.c_str());
     }
+    if (!o->frames.empty()) RenderFirstEpisode(scenarios.value().front(), request, o->frames, o->frame_period, progress);
     if (o->json) {
       std::cout << json << std::endl;
     } else {

@@ -12,5 +12,6 @@ void AddTrainCommand(CLI::App& app);
 // `argc`/`argv` are recorded in results.json.
 void AddEvaluateCommand(CLI::App& app, int argc, char** argv);
 void AddPlotCommand(CLI::App& app);
+void AddGaitCheckCommand(CLI::App& app);
 
 }  // namespace carrot::cli

@@ -216,7 +216,7 @@ figures/*.png and *.svg, report.html.)");
   command->add_option("--out", o->out, "output folder")->required();
   command->add_option("--seed", o->seed, "base seed (the same for every method, so trials match)");
   command->add_option("--threads", o->threads, "worker threads per run (default: all cores)");
-  command->add_option("--walker", o->walker, "walker: lip");
+  command->add_option("--walker", o->walker, "walker: lip (embedded LIP simulator) or mujoco (full-body biped, docs/mujoco.md)");
   command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150 = 60 s)")->check(CLI::Range(1, 100000));
   command->add_option("--reference", o->reference, "method the time ratios divide by (default sac-demo)");
   command->add_option("--figure-scenario", o->figure_scenario, "scenario of the path / velocity / turn-rate figure (default: picked)");

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   carrot::cli::AddEvaluateCommand(app, argc, argv);
   carrot::cli::AddPlotCommand(app);
   carrot::cli::AddBenchCommand(app);
+  carrot::cli::AddGaitCheckCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -23,7 +23,7 @@ SubgoalParams SubgoalParamsFor(const StackOptions& options) {
 }
 
 std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc", "nmpc", "policy"}; }
-std::vector<std::string> WalkerNames() { return {"lip"}; }
+std::vector<std::string> WalkerNames() { return {"lip", "mujoco"}; }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options) {
   if (name == "lmpc" || name == "nmpc") {  // both drive toward the goal; the NMPC picks its own turns
@@ -52,6 +52,14 @@ StatusOr<std::unique_ptr<FootstepController>> MakeController(const std::string& 
 
 StatusOr<std::unique_ptr<Walker>> MakeWalker(const std::string& name, const StackOptions& options) {
   if (name == "lip") return std::unique_ptr<Walker>(std::make_unique<LipWalker>(options.lip, options.disturbances));
+  if (name == "mujoco") {
+    MujocoWalkerParams params = options.mujoco;
+    params.lip = options.lip;
+    params.disturbances = options.disturbances;
+    auto walker = MujocoWalker::Create(params);
+    if (!walker.ok()) return walker.status();
+    return std::unique_ptr<Walker>(std::move(walker).value());
+  }
   return Status::Error("unknown walker '" + name + "' (available: " + JoinNames(WalkerNames()) + ")");
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "carrot/body/mujoco_walker.h"
 #include "carrot/core/status.h"
 #include "carrot/mpc/lmpc.h"
 #include "carrot/mpc/nmpc.h"
@@ -18,6 +19,7 @@ struct StackOptions {
   NmpcParams nmpc;          // for --planner nmpc
   LipParams lip;
   DisturbanceParams disturbances;
+  MujocoWalkerParams mujoco;  // for --walker mujoco (its lip and disturbances come from the two above)
   RrtParams rrt;            // for --planner rrt-lmpc
   std::string policy_path;  // for --planner policy
   bool stochastic = false;  // policy: sample instead of the mean action

@@ -18,6 +18,15 @@ constexpr double kGoalDistanceScale = 15.0;  // m: the area's diagonal is 14.1 m
 
 }  // namespace
 
+void SetWalkerState(const WalkerState& state, FootstepInput* input) {
+  input->com = state.com;
+  input->heading = state.heading;
+  input->current_turn_rate = state.turn_rate;
+  input->stance = state.stance;
+  input->stance_foot = state.stance_foot;
+  input->time_in_step = state.time_in_step;
+}
+
 const std::array<const char*, kScalarCount>& ScalarNames() {
   static const std::array<const char*, kScalarCount> names = {
       "p_x", "p_y", "v_x", "v_y", "theta", "i_l", "d_g", "dtheta_g", "d_o", "G_x", "G_y"};
@@ -52,6 +61,7 @@ NavigationEnv::NavigationEnv(FootstepController& controller, Walker& walker, con
 
 const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed) {
   scenario_ = scenario;
+  walker_.set_recording(episode_.record_trace);
   walker_.Reset(RestingState(scenario_.start, scenario_.InitialHeading()), seed);
   controller_.Reset();
   result_ = EpisodeResult{};
@@ -115,12 +125,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
 
   for (int p = 0; p < periods_ && !collided && !reached; ++p) {
     const WalkerState& now = walker_.state();
-    input.com = now.com;
-    input.heading = now.heading;
-    input.current_turn_rate = now.turn_rate;
-    input.stance = now.stance;
-    input.stance_foot = now.stance_foot;
-    input.time_in_step = now.time_in_step;
+    SetWalkerState(now, &input);
     const FootstepPlan& plan = controller_.Solve(input);
     last_status = plan.status;
     ++result_.solves;
@@ -133,6 +138,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     if (IsUsable(plan.status)) {
       footstep = plan.footsteps[0];
       next_turn_rate = plan.turn_rates[0];
+      walker_.Plan(footstep, next_turn_rate);
     }
     if (episode_.record_trace) {
       result_.trace.solves.push_back({step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints});
@@ -206,6 +212,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
   result_.outcome = outcome;
   result_.time_s = end.time;
   result_.solve_us_mean = result_.solves ? solve_us_sum_ / result_.solves : 0.0;
+  if (episode_.record_trace && done() && walker_.joint_trace() != nullptr) result_.trace.joints = *walker_.joint_trace();
   Observe();
   return last_;
 }

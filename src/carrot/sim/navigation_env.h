@@ -57,6 +57,9 @@ inline std::array<float, kScalarCount> NormalisedScalars(const Observation& obse
   return NormalisedScalars(observation.scalars);
 }
 
+// The walker-state fields of a footstep controller's input (everything but target, turns, obstacles).
+void SetWalkerState(const WalkerState& state, FootstepInput* input);
+
 // The observation of `state` in `scenario`, given its already computed local map.
 void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map, Observation* out);
 
@@ -91,6 +94,7 @@ struct EpisodeTrace {
   std::vector<StepRecord> steps;
   std::vector<PathSample> path;
   std::vector<SolveRecord> solves;
+  JointTrace joints;  // full-body walkers only
 };
 
 // Running totals of an episode; complete once the env reports terminated or truncated.

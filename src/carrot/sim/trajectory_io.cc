@@ -88,6 +88,22 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
     solves["status"].push_back(FootstepStatusName(s.status));
     solves["obstacles"].push_back(s.obstacle_constraints);
   }
+  const JointTrace& joints = result.trace.joints;
+  if (!joints.samples.empty()) {  // full-body walkers: columns per joint, thinned like the path
+    auto& out = json["joints"];
+    out["names"] = joints.names;
+    out["t"] = nlohmann::json::array();
+    out["position_rad"] = nlohmann::json::array();
+    out["torque_nm"] = nlohmann::json::array();
+    double next_joint = -std::numeric_limits<double>::infinity();
+    for (const auto& s : joints.samples) {
+      if (s.time < next_joint - 1e-9) continue;
+      next_joint = s.time + path_dt;
+      out["t"].push_back(s.time);
+      out["position_rad"].push_back(s.positions);
+      out["torque_nm"].push_back(s.torques);
+    }
+  }
   return json.dump();  // compact: evaluations keep hundreds of these
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// A walker executes footsteps: the embedded LIP simulator now, the MuJoCo body later.
+// A walker executes footsteps: the embedded LIP simulator (sim/lip_walker.h) or the MuJoCo
+// full body (body/mujoco_walker.h).
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "carrot/lip/lip_model.h"
 
@@ -19,6 +21,17 @@ struct WalkerState {
   double time = 0.0;            // s since reset
 };
 
+// Joint trajectories of a full-body walker, sampled during an episode.
+struct JointSample {
+  double time = 0.0;              // s since reset
+  std::vector<double> positions;  // rad, in the order of JointTrace::names
+  std::vector<double> torques;    // N m
+};
+struct JointTrace {
+  std::vector<std::string> names;
+  std::vector<JointSample> samples;
+};
+
 class Walker {
  public:
   virtual ~Walker() = default;
@@ -30,6 +43,13 @@ class Walker {
   // Ends the step: the swing foot lands at `foot` and the next step turns at `turn_rate`.
   // Returns false when the walker cannot continue (a fall).
   virtual bool Touchdown(const Eigen::Vector2d& foot, double turn_rate) = 0;
+  // The footstep planned for the end of the step in progress, after each re-solve: a full-body
+  // walker steers its swing foot there. The LIP walker only needs Touchdown.
+  virtual void Plan(const Eigen::Vector2d& /*footstep*/, double /*next_turn_rate*/) {}
+  // Joint trajectories are kept from the next Reset on while recording; nullptr when the walker
+  // has no joints.
+  virtual void set_recording(bool /*on*/) {}
+  virtual const JointTrace* joint_trace() const { return nullptr; }
 };
 
 // Initial state at rest: CoM above the stance foot at `position`, facing `heading`.
