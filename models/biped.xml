@@ -76,7 +76,7 @@
                 <body name="left_foot">
                   <joint name="left_ankle_roll" axis="1 0 0" range="-0.4 0.4"/>
                   <inertial pos="0.03 0 -0.04" mass="0.5" diaginertia="0.0006 0.0025 0.0025"/>
-                  <geom name="left_sole" class="foot" pos="0.03 0 -0.04" size="0.11 0.05 0.02"/>
+                  <geom name="left_sole" class="foot" pos="0.03 0 -0.04" size="0.13 0.06 0.02"/>
                   <site name="left_foot_site" pos="0.03 0 -0.06"/>
                 </body>
               </body>
@@ -107,7 +107,7 @@
                 <body name="right_foot">
                   <joint name="right_ankle_roll" axis="1 0 0" range="-0.4 0.4"/>
                   <inertial pos="0.03 0 -0.04" mass="0.5" diaginertia="0.0006 0.0025 0.0025"/>
-                  <geom name="right_sole" class="foot" pos="0.03 0 -0.04" size="0.11 0.05 0.02"/>
+                  <geom name="right_sole" class="foot" pos="0.03 0 -0.04" size="0.13 0.06 0.02"/>
                   <site name="right_foot_site" pos="0.03 0 -0.06"/>
                 </body>
               </body>

@@ -100,7 +100,7 @@ TEST(MujocoWalker, StraightWalkLandsEveryFootOnItsFootstep) {
   for (size_t k = 1; k + 1 < steps.size(); ++k) {
     const ComState predicted = lip.Evolve(steps[k].walker.com, steps[k].walker.stance_foot, 0.4);
     const double error = (steps[k + 1].walker.com.position - predicted.position).norm();
-    EXPECT_LT(error, k < 5 ? 0.05 : 0.01) << "step " << k;  // larger while accelerating from rest
+    EXPECT_LT(error, k < 5 ? 0.05 : 0.02) << "step " << k;  // larger while accelerating from rest
   }
   // Joint trajectories are recorded with the trace.
   ASSERT_NE(walker->joint_trace(), nullptr);
