@@ -18,7 +18,7 @@ std::string Duration(double seconds) {
 }  // namespace
 
 void AddTrainCommand(CLI::App& app) {
-  auto* command = app.add_subcommand("train", "Train a subgoal policy: SAC with demonstrations (sac-demo) or without (sac)");
+  auto* command = app.add_subcommand("train", "Train a subgoal policy: SAC with demonstrations (sac-demo), SAC (sac), offline CQL (cql) or PPO (ppo)");
   command->footer(R"(
 Writes to --out: checkpoint.pt (every --checkpoint-every episodes, atomically), policy.pt (the
 actor, for run --planner policy), config.json, episodes.jsonl (one line per episode) and
