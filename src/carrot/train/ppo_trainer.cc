@@ -26,76 +26,33 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kPpoCheckpointFormat = "carrot-ppo-checkpoint";
-constexpr int64_t kPpoCheckpointVersion = 1;
+constexpr CheckpointKind kPpoCheckpoint{"carrot-ppo-checkpoint", 1, "carrot PPO checkpoint"};
 
-struct PpoState {
-  int64_t episode = 0;  // episodes finished (= started, at a checkpoint)
-  int64_t env_steps = 0;
-  int64_t updates = 0;  // minibatch steps
+struct PpoState : RunCounters {
   int64_t rollouts = 0;
-  OutcomeWindow window;
 };
 
 Status SavePpoCheckpoint(const fs::path& path, const std::string& config, const PpoState& state,
                          learn::PpoAgent& agent, const DeterministicRng& rng) {
-  const fs::path temporary = TemporarySibling(path);
-  try {
-    torch::serialize::OutputArchive archive;
-    archive.write("format", c10::IValue(std::string(kPpoCheckpointFormat)));
-    archive.write("format_version", c10::IValue(kPpoCheckpointVersion));
-    archive.write("config", c10::IValue(config));
-    archive.write("episode", c10::IValue(state.episode));
-    archive.write("env_steps", c10::IValue(state.env_steps));
-    archive.write("updates", c10::IValue(state.updates));
+  return SaveRunCheckpoint(path, kPpoCheckpoint, config, state, rng, [&](torch::serialize::OutputArchive& archive) {
     archive.write("rollouts", c10::IValue(state.rollouts));
-    archive.write("rng", c10::IValue(rng.SaveState()));
-    WriteWindow(archive, state.window);
     torch::serialize::OutputArchive ppo;
     agent.Save(ppo);
     archive.write("ppo", ppo);
-    archive.save_to(temporary.string());
-  } catch (const std::exception& e) {
-    std::error_code error;
-    fs::remove(temporary, error);
-    return Status::Error(path.string() + ": cannot write the checkpoint (" + std::string(e.what()).substr(0, 200) + ")");
-  }
-  return CommitTemporary(temporary, path);
+  });
 }
 
 Status LoadPpoCheckpoint(const fs::path& path, const std::string& config, PpoState* state, learn::PpoAgent& agent,
                          DeterministicRng* rng) {
-  const std::string name = path.string();
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(name);
-    c10::IValue format, version, saved, value;
-    if (!archive.try_read("format", format) || !format.isString() || format.toStringRef() != kPpoCheckpointFormat)
-      return Status::Error(name + ": not a carrot PPO checkpoint");
-    if (!archive.try_read("format_version", version) || version.toInt() != kPpoCheckpointVersion)
-      return Status::Error(name + ": unsupported checkpoint version");
-    archive.read("config", saved);
-    const std::string difference = FirstDifference(saved.toStringRef(), config);
-    if (!difference.empty()) return Status::Error(name + ": checkpoint does not match this run's settings: " + difference);
-    archive.read("episode", value);
-    state->episode = value.toInt();
-    archive.read("env_steps", value);
-    state->env_steps = value.toInt();
-    archive.read("updates", value);
-    state->updates = value.toInt();
+  return LoadRunCheckpoint(path, kPpoCheckpoint, config, state, rng, [&](torch::serialize::InputArchive& archive) {
+    c10::IValue value;
     archive.read("rollouts", value);
     state->rollouts = value.toInt();
-    archive.read("rng", value);
-    if (!rng->LoadState(value.toStringRef())) return Status::Error(name + ": corrupt RNG state");
-    ReadWindow(archive, &state->window);
     torch::serialize::InputArchive ppo;
     archive.read("ppo", ppo);
     agent.Load(ppo);
-  } catch (const std::exception& e) {
-    const std::string what = e.what();
-    return Status::Error(name + ": corrupt or unreadable checkpoint (" + what.substr(0, what.find('\n')) + ")");
-  }
-  return Status::Ok();
+    return Status::Ok();
+  });
 }
 
 void AppendObservation(const Observation& observation, learn::Rollout* rollout) {

@@ -83,6 +83,9 @@ double OutcomeWindow::MeanReward() const {
   return reward.empty() ? 0.0 : sum / reward.size();
 }
 
+namespace {
+
+// The outcome window in a checkpoint (keys recent_success, recent_reward).
 void WriteWindow(torch::serialize::OutputArchive& archive, const OutcomeWindow& window) {
   const std::vector<int64_t> success(window.success.begin(), window.success.end());
   const std::vector<double> reward(window.reward.begin(), window.reward.end());
@@ -96,6 +99,67 @@ void ReadWindow(torch::serialize::InputArchive& archive, OutcomeWindow* window) 
   archive.read("recent_reward", reward);
   *window = OutcomeWindow{};
   for (int64_t i = 0; i < success.numel(); ++i) window->Add(success[i].item<int64_t>() != 0, reward[i].item<double>());
+}
+
+}  // namespace
+
+Status SaveRunCheckpoint(const std::filesystem::path& path, const CheckpointKind& kind, const std::string& config,
+                         const RunCounters& counters, const DeterministicRng& rng,
+                         const std::function<void(torch::serialize::OutputArchive&)>& write_rest) {
+  const std::filesystem::path temporary = TemporarySibling(path);
+  try {
+    torch::serialize::OutputArchive archive;
+    archive.write("format", c10::IValue(std::string(kind.format)));
+    archive.write("format_version", c10::IValue(kind.version));
+    archive.write("config", c10::IValue(config));
+    archive.write("episode", c10::IValue(counters.episode));
+    archive.write("env_steps", c10::IValue(counters.env_steps));
+    archive.write("updates", c10::IValue(counters.updates));
+    archive.write("rng", c10::IValue(rng.SaveState()));
+    WriteWindow(archive, counters.window);
+    write_rest(archive);
+    archive.save_to(temporary.string());
+  } catch (const std::exception& e) {
+    std::error_code error;
+    std::filesystem::remove(temporary, error);
+    return Status::Error(path.string() + ": cannot write the checkpoint (" + std::string(e.what()).substr(0, 200) + ")");
+  }
+  return CommitTemporary(temporary, path);
+}
+
+Status LoadRunCheckpoint(const std::filesystem::path& path, const CheckpointKind& kind, const std::string& config,
+                         RunCounters* counters, DeterministicRng* rng,
+                         const std::function<Status(torch::serialize::InputArchive&)>& read_rest) {
+  const std::string name = path.string();
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(name);
+    c10::IValue format, version, saved_config, value;
+    if (!archive.try_read("format", format) || !format.isString() || format.toStringRef() != kind.format) {
+      return Status::Error(name + ": not a " + kind.description);
+    }
+    if (!archive.try_read("format_version", version) || version.toInt() != kind.version) {
+      return Status::Error(name + ": unsupported checkpoint version");
+    }
+    archive.read("config", saved_config);
+    const std::string difference = FirstDifference(saved_config.toStringRef(), config);
+    if (!difference.empty()) {
+      return Status::Error(name + ": checkpoint does not match this run's settings: " + difference);
+    }
+    archive.read("episode", value);
+    counters->episode = value.toInt();
+    archive.read("env_steps", value);
+    counters->env_steps = value.toInt();
+    archive.read("updates", value);
+    counters->updates = value.toInt();
+    archive.read("rng", value);
+    if (!rng->LoadState(value.toStringRef())) return Status::Error(name + ": corrupt RNG state");
+    ReadWindow(archive, &counters->window);
+    return read_rest(archive);
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    return Status::Error(name + ": corrupt or unreadable checkpoint (" + what.substr(0, what.find('\n')) + ")");
+  }
 }
 
 }  // namespace carrot::train

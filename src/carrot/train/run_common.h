@@ -4,11 +4,13 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "carrot/core/status.h"
 #include "carrot/train/trainer.h"
+#include "carrot/world/generator.h"
 #include "carrot/world/scenario.h"
 
 namespace torch::serialize {
@@ -45,8 +47,30 @@ struct OutcomeWindow {
   double MeanReward() const;
 };
 
-// The window in a checkpoint (keys recent_success, recent_reward), shared by every trainer.
-void WriteWindow(torch::serialize::OutputArchive& archive, const OutcomeWindow& window);
-void ReadWindow(torch::serialize::InputArchive& archive, OutcomeWindow* window);
+// What every trainer carries from one episode to the next (its state struct extends it).
+struct RunCounters {
+  int64_t episode = 0;  // episodes finished (= started, at a checkpoint)
+  int64_t env_steps = 0;
+  int64_t updates = 0;  // gradient steps (PPO: minibatch steps)
+  OutcomeWindow window;
+};
+
+// A checkpoint's identity: its format tag and version, and how errors name it.
+struct CheckpointKind {
+  const char* format;  // "carrot-checkpoint"
+  int64_t version;
+  const char* description;  // "carrot checkpoint"
+};
+
+// Writes a checkpoint atomically (temp file + rename): the part every trainer shares (kind,
+// config, counters, RNG state, outcome window) and what `write_rest` adds (learner, buffer).
+Status SaveRunCheckpoint(const std::filesystem::path& path, const CheckpointKind& kind, const std::string& config,
+                         const RunCounters& counters, const DeterministicRng& rng,
+                         const std::function<void(torch::serialize::OutputArchive&)>& write_rest);
+// Reads one back, refusing another kind or version and a checkpoint of different settings; then
+// `read_rest` reads the trainer's own part. Any read failure becomes one error naming the file.
+Status LoadRunCheckpoint(const std::filesystem::path& path, const CheckpointKind& kind, const std::string& config,
+                         RunCounters* counters, DeterministicRng* rng,
+                         const std::function<Status(torch::serialize::InputArchive&)>& read_rest);
 
 }  // namespace carrot::train

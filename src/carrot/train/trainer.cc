@@ -29,36 +29,20 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kCheckpointFormat = "carrot-checkpoint";
-constexpr int64_t kCheckpointVersion = 1;
+constexpr CheckpointKind kCheckpoint{"carrot-checkpoint", 1, "carrot checkpoint"};
 
 // Everything a run carries from one episode to the next.
-struct RunState {
-  int64_t episode = 0;
-  int64_t env_steps = 0;
-  int64_t updates = 0;
+struct RunState : RunCounters {
   double update_credit = 0.0;
-  OutcomeWindow window;
 };
 
 Status SaveCheckpoint(const fs::path& path, const std::string& config, const RunState& state, learn::SacAgent& agent,
                       const learn::ReplayBuffer& buffer, const DeterministicRng& rng) {
-  const fs::path temporary = TemporarySibling(path);
-  try {
-    torch::serialize::OutputArchive archive;
-    archive.write("format", c10::IValue(std::string(kCheckpointFormat)));
-    archive.write("format_version", c10::IValue(kCheckpointVersion));
-    archive.write("config", c10::IValue(config));
-    archive.write("episode", c10::IValue(state.episode));
-    archive.write("env_steps", c10::IValue(state.env_steps));
-    archive.write("updates", c10::IValue(state.updates));
+  return SaveRunCheckpoint(path, kCheckpoint, config, state, rng, [&](torch::serialize::OutputArchive& archive) {
     archive.write("update_credit", c10::IValue(state.update_credit));
-    archive.write("rng", c10::IValue(rng.SaveState()));
-    WriteWindow(archive, state.window);
     torch::serialize::OutputArchive sac;
     agent.Save(sac);
     archive.write("sac", sac);
-
     const auto entries = buffer.Entries();
     const int64_t n = static_cast<int64_t>(entries.size());
     torch::Tensor scenario = torch::empty({n}, torch::kInt32), terminal = torch::empty({n}, torch::kUInt8);
@@ -82,44 +66,16 @@ Status SaveCheckpoint(const fs::path& path, const std::string& config, const Run
     archive.write("buffer_next_scalars", next);
     archive.write("buffer_action", action);
     archive.write("buffer_reward", reward_t);
-    archive.save_to(temporary.string());
-  } catch (const std::exception& e) {
-    std::error_code error;
-    fs::remove(temporary, error);
-    return Status::Error(path.string() + ": cannot write the checkpoint (" + std::string(e.what()).substr(0, 200) + ")");
-  }
-  return CommitTemporary(temporary, path);
+  });
 }
 
 Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState* state, learn::SacAgent& agent,
                       learn::ReplayBuffer* buffer, DeterministicRng* rng) {
   const std::string name = path.string();
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(name);
-    c10::IValue format, version, saved_config, value;
-    if (!archive.try_read("format", format) || !format.isString() || format.toStringRef() != kCheckpointFormat) {
-      return Status::Error(name + ": not a carrot checkpoint");
-    }
-    if (!archive.try_read("format_version", version) || version.toInt() != kCheckpointVersion) {
-      return Status::Error(name + ": unsupported checkpoint version");
-    }
-    archive.read("config", saved_config);
-    const std::string difference = FirstDifference(saved_config.toStringRef(), config);
-    if (!difference.empty()) {
-      return Status::Error(name + ": checkpoint does not match this run's settings: " + difference);
-    }
-    archive.read("episode", value);
-    state->episode = value.toInt();
-    archive.read("env_steps", value);
-    state->env_steps = value.toInt();
-    archive.read("updates", value);
-    state->updates = value.toInt();
+  return LoadRunCheckpoint(path, kCheckpoint, config, state, rng, [&](torch::serialize::InputArchive& archive) {
+    c10::IValue value;
     archive.read("update_credit", value);
     state->update_credit = value.toDouble();
-    archive.read("rng", value);
-    if (!rng->LoadState(value.toStringRef())) return Status::Error(name + ": corrupt RNG state");
-    ReadWindow(archive, &state->window);
     torch::serialize::InputArchive sac;
     archive.read("sac", sac);
     agent.Load(sac);
@@ -149,11 +105,8 @@ Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState*
       e.reward = reward_t.data_ptr<float>()[i];
     }
     buffer->Restore(entries, added);
-  } catch (const std::exception& e) {
-    std::string what = e.what();
-    return Status::Error(name + ": corrupt or unreadable checkpoint (" + what.substr(0, what.find('\n')) + ")");
-  }
-  return Status::Ok();
+    return Status::Ok();
+  });
 }
 
 }  // namespace
