@@ -2,6 +2,7 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -281,6 +282,22 @@ std::vector<std::string> Lines(const fs::path& path) {
   return lines;
 }
 
+// Trains make(straight) in one go and make(stopped) in two parts (stopped after 2 episodes,
+// then resumed); returns the two run folders.
+std::pair<fs::path, fs::path> TrainStraightAndResumed(const std::string& name,
+                                                      const std::function<train::TrainOptions(const fs::path&)>& make) {
+  const fs::path straight = TempFolder(name + "-straight"), stopped = TempFolder(name + "-stopped");
+  EXPECT_TRUE(train::Train(make(straight)).ok());
+  train::TrainOptions first = make(stopped);
+  first.stop_after = 2;
+  EXPECT_TRUE(train::Train(first).ok());
+  train::TrainOptions resumed = make(stopped);
+  resumed.resume = true;
+  const Status status = train::Train(resumed);
+  EXPECT_TRUE(status.ok()) << status.message();
+  return {straight, stopped};
+}
+
 TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
   const fs::path straight = TempFolder("straight"), stopped = TempFolder("stopped");
   ASSERT_TRUE(train::Train(TinyRun(straight, Files().suite, Files().demos, 4)).ok());
@@ -310,7 +327,6 @@ TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
 }
 
 TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
-  const fs::path straight = TempFolder("cql-straight"), stopped = TempFolder("cql-stopped");
   auto options = [&](const fs::path& out) {
     train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 4);
     o.algo = "cql";
@@ -318,15 +334,10 @@ TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
     o.updates_per_episode = 3;
     return o;
   };
-  ASSERT_TRUE(train::Train(options(straight)).ok());
-  train::TrainOptions first = options(stopped);
-  first.stop_after = 2;
-  ASSERT_TRUE(train::Train(first).ok());
-  train::TrainOptions resumed = options(stopped);
-  resumed.resume = true;
-  const Status status = train::Train(resumed);
-  ASSERT_TRUE(status.ok()) << status.message();
-  EXPECT_EQ(PolicyParameters(straight / "policy.pt", first.sac.network), PolicyParameters(stopped / "policy.pt", first.sac.network));
+  const auto [straight, stopped] = TrainStraightAndResumed("cql", options);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const learn::NetworkConfig network = options(straight).sac.network;
+  EXPECT_EQ(PolicyParameters(straight / "policy.pt", network), PolicyParameters(stopped / "policy.pt", network));
   const auto lines = Lines(straight / "episodes.jsonl");
   ASSERT_EQ(lines.size(), 4u);
   const auto last = nlohmann::json::parse(lines.back());
@@ -340,7 +351,6 @@ TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
 }
 
 TEST(Training, PpoRunsWholeEpisodesAndResumesBitIdentically) {
-  const fs::path straight = TempFolder("ppo-straight"), stopped = TempFolder("ppo-stopped");
   auto options = [&](const fs::path& out) {
     train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 6);
     o.algo = "ppo";
@@ -352,16 +362,10 @@ TEST(Training, PpoRunsWholeEpisodesAndResumesBitIdentically) {
     o.ppo.epochs = 2;
     return o;
   };
-  ASSERT_TRUE(train::Train(options(straight)).ok());
-  train::TrainOptions first = options(stopped);
-  first.stop_after = 2;
-  ASSERT_TRUE(train::Train(first).ok());
-  train::TrainOptions resumed = options(stopped);
-  resumed.resume = true;
-  const Status status = train::Train(resumed);
-  ASSERT_TRUE(status.ok()) << status.message();
-  EXPECT_EQ(PolicyParameters(straight / "policy.pt", first.ppo.network),
-            PolicyParameters(stopped / "policy.pt", first.ppo.network));
+  const auto [straight, stopped] = TrainStraightAndResumed("ppo", options);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const learn::NetworkConfig network = options(straight).ppo.network;
+  EXPECT_EQ(PolicyParameters(straight / "policy.pt", network), PolicyParameters(stopped / "policy.pt", network));
   const auto lines = Lines(straight / "episodes.jsonl");
   ASSERT_EQ(lines.size(), 6u);
   EXPECT_EQ(Lines(stopped / "episodes.jsonl").size(), 6u);
