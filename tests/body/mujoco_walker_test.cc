@@ -9,6 +9,7 @@
 #include "carrot/mpc/lmpc.h"
 #include "carrot/planners/goal_direct.h"
 #include "carrot/sim/navigation_env.h"
+#include "carrot/world/generator.h"
 #include "carrot/world/scenario.h"
 
 namespace carrot {
@@ -108,6 +109,24 @@ TEST(MujocoWalker, StraightWalkLandsEveryFootOnItsFootstep) {
   EXPECT_GE(walker->joint_trace()->samples.size(), 400u);  // every 10 ms for > 4 s
 }
 
+// train-29 from rest: the measured full-body state leaves the LMPC's feasible set at the last
+// re-solve of the fourth step (the LIP walker would end the episode there, SPEC 7); the walker
+// lands on the last usable plan's footstep instead and the goal is reached.
+TEST(MujocoWalker, WalksTheLastPlanThroughAnInfeasibleTouchdownToTheGoal) {
+  auto walker = MakeWalker();
+  Lmpc lmpc;
+  NavigationEnv env(lmpc, *walker);
+  const Scenario scenario = GenerateSuite(SuiteKind::kTrain, kTrainSeed).at(29);
+  GoalDirectPlanner planner;
+  env.Reset(scenario, 1);
+  planner.Reset(scenario, 1);
+  while (!env.done()) env.Step(planner.Plan(env.planner_observation()));
+  EXPECT_EQ(env.result().outcome, Outcome::kSuccess);
+  EXPECT_GE(env.result().fallback_touchdowns, 1);
+  EXPECT_GE(env.result().solves_infeasible, env.result().fallback_touchdowns);
+  EXPECT_FALSE(walker->fallen());
+}
+
 TEST(MujocoWalker, TurnsAtTheMaximumRateAndWalksStraightUnderPushes) {
   GaitCheckParams gait;
   gait.duration = 12.0;
@@ -121,8 +140,11 @@ TEST(MujocoWalker, TurnsAtTheMaximumRateAndWalksStraightUnderPushes) {
     EXPECT_NEAR(run.walked_s, 12.0, 1e-6);
     EXPECT_LT(run.max_landing_error, 0.05);
     pushes += run.pushes;
-    if (run.mode == "straight") EXPECT_NEAR(run.mean_speed, 0.5, 0.1);
-    if (run.mode == "turn") EXPECT_NEAR(run.turned_rad, gait.turn_rate * 12.0, 0.5);  // about 5.9 rad
+    if (run.mode == "straight") {
+      EXPECT_NEAR(run.mean_speed, 0.5, 0.1);
+    } else {
+      EXPECT_NEAR(run.turned_rad, gait.turn_rate * 12.0, 0.5);  // about 5.9 rad
+    }
   }
   EXPECT_GT(pushes, 10);  // about one step in four
 }

@@ -71,6 +71,8 @@ TEST(Evaluation, RunJsonRoundTripsTheEpisodes) {
   episodes[0].plan_calls = 25;
   episodes[0].plan_us_sum = 100;
   episodes[1].min_clearance = std::numeric_limits<double>::infinity();
+  episodes[1].fallback_steps = 3;
+  episodes[1].fallback_touchdowns = 2;
   const Summary summary = Summarise(episodes, "lmpc", "s");
   auto parsed = ParseRunJson(RunJson(summary, episodes), "run.json");
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
@@ -80,6 +82,8 @@ TEST(Evaluation, RunJsonRoundTripsTheEpisodes) {
   EXPECT_DOUBLE_EQ(parsed.value()[0].reward, 120);
   EXPECT_EQ(parsed.value()[0].plan_calls, 25);
   EXPECT_TRUE(std::isinf(parsed.value()[1].min_clearance));
+  EXPECT_EQ(parsed.value()[1].fallback_steps, 3);
+  EXPECT_EQ(parsed.value()[1].fallback_touchdowns, 2);
 
   const auto bad = ParseRunJson(R"({"episodes": [{"scenario": "a", "trial": 0, "outcome": "flew", "steps": 1,
                                      "time_s": 1, "reward": 0}]})", "run.json");
@@ -116,6 +120,15 @@ TEST(Evaluation, TablesShowRatiosAgainstTheReferenceAndFailedMethods) {
   EXPECT_NE(markdown.find("| broken | failed |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("broken on train: carrot run crashed: signal 11"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("| 84 +- 0.0 | 91.06 |"), std::string::npos) << "paper column for lmpc on train";
+  EXPECT_EQ(markdown.find("LMPC misses"), std::string::npos) << "the LIP walker has no fallback";
+
+  e.walker = "mujoco";
+  e.results[1].episodes[1].solves_infeasible = 5;
+  e.results[1].episodes[1].fallback_steps = 1;
+  e.results[1].episodes[1].fallback_touchdowns = 2;
+  e.results[1].summary = Summarise(e.results[1].episodes, "other", "train");
+  const std::string full_body = EvaluationMarkdown(e);
+  EXPECT_NE(full_body.find("| other | train | 5 | 1 | 2 | 0 |"), std::string::npos) << full_body;
 
   const nlohmann::json json = nlohmann::json::parse(EvaluationJson(e));
   EXPECT_EQ(json["format"], "carrot-evaluation");

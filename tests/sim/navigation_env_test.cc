@@ -52,6 +52,44 @@ class NoFootstep final : public FootstepController {
   FootstepPlan plan_;
 };
 
+// The LMPC until `feasible_steps` walking steps have passed (8 solves per step), then no footstep.
+class FootstepsRunOut final : public FootstepController {
+ public:
+  explicit FootstepsRunOut(int feasible_steps) : feasible_solves_(8 * feasible_steps) {}
+  std::string name() const override { return "runs-out"; }
+  void Reset() override {
+    lmpc_.Reset();
+    solves_ = 0;
+  }
+  int horizon() const override { return lmpc_.horizon(); }
+  const FootstepPlan& Solve(const FootstepInput& input) override {
+    if (solves_++ < feasible_solves_) return last_ = lmpc_.Solve(input);
+    none_.status = FootstepStatus::kInfeasible;
+    return none_;
+  }
+  const FootstepPlan& last_feasible() const { return last_; }
+
+ private:
+  Lmpc lmpc_;
+  int feasible_solves_ = 0;
+  int solves_ = 0;
+  FootstepPlan last_, none_;
+};
+
+// The LIP walker reporting, as a full body does, that it detects its falls itself.
+class FallsPhysically final : public Walker {
+ public:
+  std::string name() const override { return "lip-physical"; }
+  void Reset(const WalkerState& initial, uint64_t seed) override { lip_.Reset(initial, seed); }
+  const WalkerState& state() const override { return lip_.state(); }
+  void Advance(double dt) override { lip_.Advance(dt); }
+  bool Touchdown(const Eigen::Vector2d& foot, double turn_rate) override { return lip_.Touchdown(foot, turn_rate); }
+  bool falls_physically() const override { return true; }
+
+ private:
+  LipWalker lip_;
+};
+
 const SubgoalAction kStraight{3.0, 0.0};
 
 TEST(NavigationEnv, FirstObservationOfAKnownScenario) {
@@ -154,6 +192,43 @@ TEST(NavigationEnv, NoFootstepIsAFall) {
   EXPECT_TRUE(last.terminated);
   EXPECT_DOUBLE_EQ(last.reward.terminal, -80.0);
   EXPECT_EQ(env.result().steps, 1);
+}
+
+TEST(NavigationEnv, LosingTheFootstepMidEpisodeIsAFallForTheLipWalker) {
+  FootstepsRunOut controller(2);
+  LipWalker walker;
+  NavigationEnv env(controller, walker);
+  env.Reset(OneDisc(), 1);
+  while (!env.done()) env.Step(kStraight);
+  EXPECT_EQ(env.result().outcome, Outcome::kFall);
+  EXPECT_EQ(env.result().steps, 3);
+  EXPECT_EQ(env.result().fallback_touchdowns, 0);
+}
+
+TEST(NavigationEnv, APhysicalWalkerWalksTheLastFeasiblePlanUntilItRunsOut) {
+  FootstepsRunOut controller(2);
+  FallsPhysically walker;
+  EpisodeParams episode;
+  episode.record_trace = true;
+  NavigationEnv env(controller, walker, episode);
+  env.Reset(OneDisc(), 1);
+  env.Step(kStraight);
+  env.Step(kStraight);
+  const FootstepPlan plan = controller.last_feasible();
+  ASSERT_TRUE(IsUsable(plan.status));
+  ASSERT_EQ(plan.horizon, 3);
+  // Steps 2 and 3 land on the plan's second and third footsteps; step 4 has none left.
+  for (int k = 1; k < 3; ++k) {
+    const StepResult& result = env.Step(kStraight);
+    EXPECT_EQ(result.outcome, Outcome::kRunning);
+    EXPECT_TRUE(result.footstep.isApprox(plan.footsteps[k])) << k;
+    EXPECT_TRUE(env.walker_state().stance_foot.isApprox(plan.footsteps[k])) << k;
+  }
+  EXPECT_EQ(env.result().fallback_touchdowns, 2);
+  EXPECT_EQ(env.Step(kStraight).outcome, Outcome::kFall);
+  EXPECT_EQ(env.result().steps, 5);
+  ASSERT_EQ(env.result().trace.steps.size(), 5u);
+  EXPECT_DOUBLE_EQ(env.result().trace.steps[3].turn_rate, plan.turn_rates[2]);
 }
 
 TEST(NavigationEnv, TimeOutTruncatesWithItsPenaltyAndAnEndedEpisodeStaysEnded) {

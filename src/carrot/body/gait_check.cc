@@ -45,14 +45,14 @@ StatusOr<std::vector<GaitRun>> RunGaitCheck(const GaitCheckParams& params, const
       run.seed = static_cast<uint64_t>(seed);
       double previous_heading = walker.state().heading;
       Eigen::Vector2d previous = walker.state().com.position;
-      // Where the LMPC last planned the step after this one: the fallback footstep of a step
-      // whose solves all fail (SPEC 7 would end a navigation episode there as a fall; here the
-      // walker's own robustness is measured, so the run goes on and the miss is counted).
-      Eigen::Vector2d planned_next = walker.state().stance_foot;
+      // A touchdown without a feasible re-solve walks the last usable plan on, as in a MuJoCo
+      // navigation episode (NavigationEnv); the run falls once that plan has no footstep left.
+      PlanFallback fallback;
       for (int step = 0; step < steps && !run.fell; ++step) {
-        Eigen::Vector2d footstep = planned_next;
+        Eigen::Vector2d footstep = walker.state().stance_foot;
         double next_turn_rate = turn_rate;
-        bool usable = false, any_usable = false;
+        const bool has_fallback = fallback.available();
+        bool usable = false, planned = false;
         for (int p = 0; p < periods; ++p) {
           const WalkerState& now = walker.state();
           FootstepInput input;
@@ -63,12 +63,14 @@ StatusOr<std::vector<GaitRun>> RunGaitCheck(const GaitCheckParams& params, const
           const FootstepPlan& plan = lmpc.Solve(input);
           usable = IsUsable(plan.status);
           if (usable) {
-            any_usable = true;
+            planned = true;
             footstep = plan.footsteps[0];
-            planned_next = plan.horizon > 1 ? plan.footsteps[1] : plan.footsteps[0];
             next_turn_rate = plan.turn_rates[0];
             walker.Plan(footstep, next_turn_rate);
-          } else if (p == 0 && !any_usable) {
+            fallback.Remember(plan);
+          } else if (p == 0 && has_fallback) {
+            footstep = fallback.footstep();
+            next_turn_rate = fallback.turn_rate();
             walker.Plan(footstep, next_turn_rate);
           }
           for (int s = 0; s < 5; ++s) {
@@ -81,7 +83,9 @@ StatusOr<std::vector<GaitRun>> RunGaitCheck(const GaitCheckParams& params, const
           }
         }
         if (!usable) ++run.infeasible_touchdowns;
-        if (!walker.Touchdown(footstep, next_turn_rate)) run.fell = true;
+        if (!usable && !planned && !has_fallback) run.fell = true;  // no footstep at all
+        fallback.Advance();
+        if (!run.fell && !walker.Touchdown(footstep, next_turn_rate)) run.fell = true;
       }
       run.fell = run.fell || walker.fallen();
       run.walked_s = walker.state().time;

@@ -26,7 +26,7 @@ struct GaitRun {
   std::string mode;               // "straight" or "turn"
   uint64_t seed = 0;
   bool fell = false;               // the body fell (torso height or tilt, docs/mujoco.md)
-  int infeasible_touchdowns = 0;   // touchdowns whose last LMPC solve had no footstep (the previous plan was walked)
+  int infeasible_touchdowns = 0;   // touchdowns whose last LMPC solve had no footstep (the last usable plan was walked)
   double walked_s = 0.0;          // simulated time before the end or the fall, s
   double distance_m = 0.0;        // CoM path length, m
   double mean_speed = 0.0;        // m/s

@@ -77,6 +77,7 @@ class MujocoWalker final : public Walker {
   ~MujocoWalker() override;
 
   std::string name() const override { return "mujoco"; }
+  bool falls_physically() const override { return true; }
   void Reset(const WalkerState& initial, uint64_t seed) override;
   const WalkerState& state() const override;
   void Advance(double dt) override;

@@ -285,6 +285,21 @@ std::string EvaluationMarkdown(const Evaluation& e) {
     }
   }
 
+  if (e.walker != "lip") {
+    out << "\n## LMPC misses in the full-body walker\n\n";
+    out << "Its falls are physical (docs/mujoco.md): at a step whose first re-solve finds no footstep the swing "
+           "heads for the last usable plan's next footstep, and a touchdown whose last re-solve finds none lands "
+           "there; the episode falls only once that plan has no footstep left or the body falls.\n\n";
+    out << "| method | suite | infeasible solves | steps begun on the last plan | touchdowns on the last plan | falls |\n"
+           "|---|---|---|---|---|---|\n";
+    for (const auto& r : e.results) {
+      if (!r.ok()) continue;
+      const Summary& s = r.summary;
+      out << "| " << r.method << " | " << r.suite << " | " << s.solves_infeasible << " | " << s.fallback_steps << " | "
+          << s.fallback_touchdowns << " | " << s.falls << " |\n";
+    }
+  }
+
   out << "\n## Timing per call (ms, mean +- std over all episodes of both suites)\n\n";
   out << "Measured inside the evaluation while episodes ran on every core, so under load. Paper: NMPC 110 +- 57, "
          "LMPC 0.94 +- 0.07, RL subgoal 1.3 +- 0.5.\n\n";

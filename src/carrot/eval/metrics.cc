@@ -48,6 +48,8 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
     summary.solves += e.solves;
     summary.solves_relaxed += e.solves_relaxed;
     summary.solves_infeasible += e.solves_infeasible;
+    summary.fallback_steps += e.fallback_steps;
+    summary.fallback_touchdowns += e.fallback_touchdowns;
     solve_sum += e.solve_us_mean * e.solves;
     solve_squares += e.solve_us_squares;
     summary.plan_calls += e.plan_calls;

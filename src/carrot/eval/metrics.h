@@ -37,6 +37,8 @@ struct Summary {
   int plan_calls = 0;
   int solves_relaxed = 0;
   int solves_infeasible = 0;
+  int fallback_steps = 0;            // full-body walkers: steps begun on the last usable plan
+  int fallback_touchdowns = 0;       // and touchdowns on it (EpisodeResult)
 };
 
 Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string& planner, const std::string& suite);

@@ -37,6 +37,8 @@ std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes
   json["mpc_solves"] = s.solves;
   json["mpc_solves_relaxed"] = s.solves_relaxed;
   json["mpc_solves_infeasible"] = s.solves_infeasible;
+  json["fallback_steps"] = s.fallback_steps;
+  json["fallback_touchdowns"] = s.fallback_touchdowns;
   json["planner_call_us_mean"] = s.plan_us.mean;
   json["planner_call_us_std"] = s.plan_us.std;
   json["planner_calls"] = s.plan_calls;
@@ -54,6 +56,8 @@ std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes
                                 {"mpc_relaxed", e.solves_relaxed},
                                 {"mpc_infeasible", e.solves_infeasible},
                                 {"mpc_failed", e.solves_failed},
+                                {"fallback_steps", e.fallback_steps},
+                                {"fallback_touchdowns", e.fallback_touchdowns},
                                 {"mpc_solve_us_mean", e.solve_us_mean},
                                 {"mpc_solve_us_max", e.solve_us_max},
                                 {"mpc_solve_us_squares", e.solve_us_squares},
@@ -94,6 +98,8 @@ StatusOr<std::vector<EpisodeResult>> ParseRunJson(const std::string& text, const
       e.solves_relaxed = item.value("mpc_relaxed", 0);
       e.solves_infeasible = item.value("mpc_infeasible", 0);
       e.solves_failed = item.value("mpc_failed", 0);
+      e.fallback_steps = item.value("fallback_steps", 0);
+      e.fallback_touchdowns = item.value("fallback_touchdowns", 0);
       e.solve_us_mean = item.value("mpc_solve_us_mean", 0.0);
       e.solve_us_max = item.value("mpc_solve_us_max", 0.0);
       e.solve_us_squares = item.value("mpc_solve_us_squares", 0.0);

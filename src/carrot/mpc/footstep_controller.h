@@ -51,6 +51,30 @@ struct FootstepPlan {
   double solve_time_us = 0.0;     // wall time of build + solve
 };
 
+// The last usable plan, walked on footstep by footstep while the controller finds none: what a
+// full-body walker does when a measured state leaves the LMPC's feasible set (its falls are
+// physical, so a plan without a feasible re-solve is not one; the LIP walker ends the episode
+// there instead, SPEC 7).
+class PlanFallback {
+ public:
+  void Reset() { *this = PlanFallback(); }
+  // A usable plan: its first footstep is the next touchdown's.
+  void Remember(const FootstepPlan& plan) {
+    plan_ = plan;
+    next_ = 0;
+  }
+  // After each touchdown: the following footstep of the plan comes next.
+  void Advance() { ++next_; }
+  bool available() const { return next_ < plan_.horizon; }
+  // Valid while available().
+  const Eigen::Vector2d& footstep() const { return plan_.footsteps[next_]; }
+  double turn_rate() const { return plan_.turn_rates[next_]; }
+
+ private:
+  FootstepPlan plan_;
+  int next_ = 0;
+};
+
 class FootstepController {
  public:
   virtual ~FootstepController() = default;

@@ -72,6 +72,7 @@ const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed)
   previous_action_ = SubgoalAction{};
   first_step_ = true;
   solve_us_sum_ = 0.0;
+  fallback_.Reset();
   Observe();
   return observation_;
 }
@@ -121,7 +122,9 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
   Eigen::Vector2d footstep = start.stance_foot;
   double next_turn_rate = 0.0;
   double step_clearance = std::numeric_limits<double>::infinity();
-  bool collided = false, reached = false;
+  bool collided = false, reached = false, planned = false;
+  const bool physical = walker_.falls_physically();
+  const bool has_fallback = physical && fallback_.available();
 
   for (int p = 0; p < periods_ && !collided && !reached; ++p) {
     const WalkerState& now = walker_.state();
@@ -136,9 +139,16 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     if (plan.status == FootstepStatus::kInfeasible) ++result_.solves_infeasible;
     if (plan.status == FootstepStatus::kSolverFailure) ++result_.solves_failed;
     if (IsUsable(plan.status)) {
+      planned = true;
       footstep = plan.footsteps[0];
       next_turn_rate = plan.turn_rates[0];
       walker_.Plan(footstep, next_turn_rate);
+      if (physical) fallback_.Remember(plan);
+    } else if (p == 0 && has_fallback) {
+      footstep = fallback_.footstep();
+      next_turn_rate = fallback_.turn_rate();
+      walker_.Plan(footstep, next_turn_rate);
+      ++result_.fallback_steps;
     }
     if (episode_.record_trace) {
       result_.trace.solves.push_back({step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints});
@@ -168,10 +178,16 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     outcome = Outcome::kCollision;
   } else if (reached) {
     outcome = Outcome::kSuccess;
-  } else if (!IsUsable(last_status) || !walker_.Touchdown(footstep, next_turn_rate)) {
+  } else if (!IsUsable(last_status) && !(physical && (planned || has_fallback))) {
     outcome = Outcome::kFall;  // at touchdown no footstep satisfies the kinematic constraints
-  } else if (step + 1 >= episode_.max_steps) {
-    outcome = Outcome::kTimeout;
+  } else if (!walker_.Touchdown(footstep, next_turn_rate)) {
+    outcome = Outcome::kFall;  // the walker's own fall (a full body: torso height or tilt)
+  } else {
+    if (physical) {
+      fallback_.Advance();
+      if (!IsUsable(last_status)) ++result_.fallback_touchdowns;
+    }
+    if (step + 1 >= episode_.max_steps) outcome = Outcome::kTimeout;
   }
 
   const WalkerState& end = walker_.state();

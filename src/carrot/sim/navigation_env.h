@@ -112,6 +112,11 @@ struct EpisodeResult {
   int solves_relaxed = 0;       // an obstacle constraint used its slack
   int solves_infeasible = 0;
   int solves_failed = 0;
+  // Walkers whose falls are physical (Walker::falls_physically): steps whose swing began toward
+  // the last usable plan's footstep (no footstep at the step's first re-solve), and touchdowns on
+  // it (none at the last re-solve either).
+  int fallback_steps = 0;
+  int fallback_touchdowns = 0;
   double solve_us_mean = 0.0;
   double solve_us_max = 0.0;
   double solve_us_squares = 0.0;  // sum of squared solve times, us^2 (per-call std over many episodes)
@@ -175,6 +180,7 @@ class NavigationEnv {
   SubgoalAction previous_action_;
   bool first_step_ = true;
   double solve_us_sum_ = 0.0;
+  PlanFallback fallback_;  // walkers whose falls are physical only
 };
 
 }  // namespace carrot

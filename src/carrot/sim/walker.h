@@ -46,6 +46,11 @@ class Walker {
   // The footstep planned for the end of the step in progress, after each re-solve: a full-body
   // walker steers its swing foot there. The LIP walker only needs Touchdown.
   virtual void Plan(const Eigen::Vector2d& /*footstep*/, double /*next_turn_rate*/) {}
+  // True when the walker detects falls from its own body (full-body physics). A touchdown
+  // without a feasible LMPC footstep is then not a fall: the walker walks the last feasible
+  // plan on (SPEC 7's fall rule applies only once that plan has no footstep left). The LIP
+  // walker has no body, so for it SPEC 7 holds as written.
+  virtual bool falls_physically() const { return false; }
   // Joint trajectories are kept from the next Reset on while recording; nullptr when the walker
   // has no joints.
   virtual void set_recording(bool /*on*/) {}
