@@ -10,12 +10,17 @@ add_library(carrot_core STATIC
 target_include_directories(carrot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(carrot_core PUBLIC Eigen3::Eigen Threads::Threads)
 
+# yaml-cpp readers shared by the scenario and walker configuration files.
+add_library(carrot_yaml STATIC
+  carrot/core/yaml_fields.cc)
+target_link_libraries(carrot_yaml PUBLIC carrot_core yaml-cpp)
+
 add_library(carrot_world STATIC
   carrot/world/geometry.cc
   carrot/world/scenario.cc
   carrot/world/scenario_io.cc
   carrot/world/generator.cc)
-target_link_libraries(carrot_world PUBLIC carrot_core PRIVATE yaml-cpp)
+target_link_libraries(carrot_world PUBLIC carrot_core carrot_yaml)
 # GCC 12 reports false positives inside std::variant moves and Boost.Geometry here.
 target_compile_options(carrot_world PRIVATE -Wno-maybe-uninitialized -Wno-restrict)
 
@@ -79,8 +84,9 @@ add_library(carrot_body STATIC
   carrot/body/mujoco_walker.cc
   carrot/body/gait_check.cc
   carrot/body/offscreen.cc
+  carrot/body/walker_config.cc
   ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/body/biped_model.cc)
-target_link_libraries(carrot_body PUBLIC carrot_sim carrot_mpc PRIVATE mujoco::mujoco PkgConfig::OSMESA ${LODEPNG_LIBRARY})
+target_link_libraries(carrot_body PUBLIC carrot_sim carrot_mpc PRIVATE carrot_yaml mujoco::mujoco PkgConfig::OSMESA ${LODEPNG_LIBRARY})
 
 # OMPL stays behind the expert: only rrt_expert.cc sees its headers.
 add_library(carrot_planners STATIC

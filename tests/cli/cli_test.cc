@@ -113,6 +113,42 @@ TEST(Cli, GaitCheckReportsEveryRunAndFailsOnAFall) {
             0);
 }
 
+TEST(Cli, WalkerConfigFileSetsTheControllerAndBadOnesNameTheirField) {
+  // The printed defaults read back unchanged; a torso fall height above standing height falls at once.
+  const CommandResult defaults = RunCarrot("gait-check --print-walker-config", false);
+  ASSERT_EQ(defaults.exit_code, 0);
+  EXPECT_NE(defaults.output.find("swing_height: 0.08"), std::string::npos) << defaults.output;
+  std::string text = defaults.output;
+  const std::string standard = "fall_height: 0.6";
+  ASSERT_NE(text.find(standard), std::string::npos) << text;
+  text.replace(text.find(standard), standard.size(), "fall_height: 1.5");
+  const auto config = TempFile("walker.yaml", text);
+  EXPECT_NE(RunCarrot("gait-check --print-walker-config --walker-config " + config.string(), false)
+                .output.find("fall_height: 1.5"),
+            std::string::npos);
+  const auto scenario = TempFile("walker-config-scenario.yaml", "name: w0\nstart: {x: 0, y: 0}\ngoal: {x: 3, y: 0}\n");
+  const CommandResult fell = RunCarrot(
+      "run --walker mujoco --planner lmpc --scenario " + scenario.string() + " --walker-config " + config.string() + " --json --quiet",
+      false);
+  ASSERT_EQ(fell.exit_code, 0);
+  const nlohmann::json json = nlohmann::json::parse(fell.output);
+  EXPECT_EQ(json["episodes"][0]["outcome"], "fall");
+  EXPECT_EQ(json["episodes"][0]["steps"], 1);
+
+  const auto typo = TempFile("walker-typo.yaml", "swing_hieght: 0.1\n");
+  const CommandResult bad = RunCarrot("gait-check --walker-config " + typo.string(), true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("walker-typo.yaml: swing_hieght: unknown field"), std::string::npos) << bad.output;
+  const auto range = TempFile("walker-range.yaml", "touchdown_phase: 1.5\n");
+  const CommandResult out_of_range =
+      RunCarrot("evaluate --walker mujoco --walker-config " + range.string() + " --methods lmpc --out " +
+                    (std::filesystem::path(testing::TempDir()) / "never").string(),
+                true);
+  EXPECT_NE(out_of_range.exit_code, 0);
+  EXPECT_NE(out_of_range.output.find("walker-range.yaml: touchdown_phase: must be in [0, 1]"), std::string::npos)
+      << out_of_range.output;
+}
+
 TEST(Cli, ScenariosCommandIsDeterministic) {
   const auto a = std::filesystem::path(testing::TempDir()) / "suite_a";
   const auto b = std::filesystem::path(testing::TempDir()) / "suite_b";

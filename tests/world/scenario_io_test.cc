@@ -343,6 +343,12 @@ TEST(ScenarioIoErrorTest, GoalInsideAnObstacle) {
   EXPECT_CONTAINS(message, "goal lies inside");
 }
 
+TEST(ScenarioIoErrorTest, FieldGivenTwice) {
+  const std::string twice = ErrorOf("start: {x: 0.0, y: 0.0}\ngoal: {x: 5.0, y: 1.0}\ngoal: {x: 6.0, y: 1.0}\n");
+  EXPECT_CONTAINS(twice, "bad_scenario.yaml");
+  EXPECT_CONTAINS(twice, "goal: given twice");
+}
+
 TEST(ScenarioIoErrorTest, UnknownField) {
   const std::string top = ErrorOf("start: {x: 0.0, y: 0.0}\ngoal: {x: 5.0, y: 1.0}\ncolour: red\n");
   EXPECT_CONTAINS(top, "bad_scenario.yaml");

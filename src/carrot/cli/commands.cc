@@ -110,7 +110,7 @@ void AddRunCommand(CLI::App& app) {
     double trace_dt = 0.0;
     std::string frames;
     double frame_period = 0.1;
-    std::string model;
+    WalkerOptions walker_options;
     RrtParams rrt;
   };
   auto o = std::make_shared<Options>();
@@ -125,7 +125,7 @@ void AddRunCommand(CLI::App& app) {
   scenario->excludes(suite_dir);
   command->add_option("--walker", o->walker,
                       "walker: lip (embedded LIP simulator) or mujoco (full-body biped in MuJoCo, docs/mujoco.md)");
-  command->add_option("--model", o->model, "--walker mujoco: MJCF file (default: the embedded carrot biped)");
+  AddWalkerOptions(*command, &o->walker_options);
   command->add_option("--frames", o->frames,
                       "--walker mujoco: also render the first scenario's trial-0 episode offscreen, PNG frames into this folder");
   command->add_option("--frame-period", o->frame_period, "with --frames: simulated seconds between frames (default 0.1)")
@@ -163,7 +163,7 @@ void AddRunCommand(CLI::App& app) {
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     request.stack.rrt = o->rrt;
     request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
-    request.stack.mujoco.model_path = o->model;
+    if (o->walker == "mujoco") request.stack.mujoco = ResolveWalkerParams(o->walker_options);
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;

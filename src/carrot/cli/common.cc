@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "carrot/body/walker_config.h"
+
 namespace carrot::cli {
 
 void Exit(int code) { throw CLI::RuntimeError(code); }
@@ -22,6 +24,28 @@ void AddRrtOptions(CLI::App& command, RrtParams* rrt) {
   command.add_option("--rrt-margin", rrt->inflation_margin, "extra obstacle inflation beyond r_robot for planning, m")
       ->check(CLI::NonNegativeNumber);
   command.add_option("--rrt-lookahead", rrt->lookahead, "subgoal distance along the path, m")->check(CLI::PositiveNumber);
+}
+
+void AddWalkerOptions(CLI::App& command, WalkerOptions* walker) {
+  command.add_option("--model", walker->model, "--walker mujoco: MJCF file (default: the embedded carrot biped)");
+  command.add_option("--walker-config", walker->config,
+                     "--walker mujoco: YAML file of controller settings (keys: docs/mujoco.md, or gait-check --print-walker-config)");
+}
+
+MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker) {
+  MujocoWalkerParams params;
+  if (!walker.config.empty()) {
+    auto loaded = LoadMujocoWalkerConfig(walker.config, params);
+    if (!loaded.ok()) Fail(loaded.status().message());
+    params = loaded.value();
+  }
+  if (!walker.model.empty()) params.model_path = walker.model;
+  return params;
+}
+
+void AppendWalkerArguments(const WalkerOptions& walker, std::vector<std::string>* argv) {
+  if (!walker.model.empty()) argv->insert(argv->end(), {"--model", walker.model});
+  if (!walker.config.empty()) argv->insert(argv->end(), {"--walker-config", walker.config});
 }
 
 }  // namespace carrot::cli

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "carrot/body/mujoco_walker.h"
 #include "carrot/planners/rrt_expert.h"
 
 namespace carrot::cli {
@@ -14,5 +15,16 @@ namespace carrot::cli {
 
 // Options of the RRT-LMPC expert, shared by `run` and `collect`.
 void AddRrtOptions(CLI::App& command, RrtParams* rrt);
+
+// --model and --walker-config of the MuJoCo walker, shared by `run`, `evaluate` and `gait-check`.
+struct WalkerOptions {
+  std::string model;   // MJCF file
+  std::string config;  // YAML settings (body/walker_config.h)
+};
+void AddWalkerOptions(CLI::App& command, WalkerOptions* walker);
+// The defaults, then the settings file, then --model; a bad file fails with its own error.
+MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker);
+// The same options again, for a `carrot run` started by another command.
+void AppendWalkerArguments(const WalkerOptions& walker, std::vector<std::string>* argv);
 
 }  // namespace carrot::cli

@@ -34,6 +34,7 @@ struct EvaluateOptions {
   std::string reference = "sac-demo";
   std::string figure_scenario;
   std::string walker = "lip";
+  WalkerOptions walker_options;
   int trials = 4;
   uint64_t seed = 1;
   int threads = 0;
@@ -135,6 +136,7 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
                                    "--trace-dt", std::to_string(o.trace_dt)};
   if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
   if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
+  if (o.walker == "mujoco") AppendWalkerArguments(o.walker_options, &argv);
 
   const fs::path partial = run_file.string() + ".tmp";
   int successes = 0, next_report = 1;
@@ -217,6 +219,7 @@ figures/*.png and *.svg, report.html.)");
   command->add_option("--seed", o->seed, "base seed (the same for every method, so trials match)");
   command->add_option("--threads", o->threads, "worker threads per run (default: all cores)");
   command->add_option("--walker", o->walker, "walker: lip (embedded LIP simulator) or mujoco (full-body biped, docs/mujoco.md)");
+  AddWalkerOptions(*command, &o->walker_options);
   command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150 = 60 s)")->check(CLI::Range(1, 100000));
   command->add_option("--reference", o->reference, "method the time ratios divide by (default sac-demo)");
   command->add_option("--figure-scenario", o->figure_scenario, "scenario of the path / velocity / turn-rate figure (default: picked)");
@@ -233,6 +236,7 @@ figures/*.png and *.svg, report.html.)");
     evaluation.machine = MachineDescription();
     evaluation.command = command_line;
     evaluation.walker = o->walker;
+    if (o->walker == "mujoco") ResolveWalkerParams(o->walker_options);  // a bad settings file fails here, once
     evaluation.trials = o->trials;
     evaluation.seed = o->seed;
     evaluation.reference = o->reference;

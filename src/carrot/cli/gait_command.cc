@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "carrot/body/gait_check.h"
+#include "carrot/body/walker_config.h"
 #include "carrot/cli/commands.h"
 #include "carrot/cli/common.h"
 
@@ -17,8 +18,9 @@ void AddGaitCheckCommand(CLI::App& app) {
   struct Options {
     GaitCheckParams gait;
     std::vector<std::string> modes = {"straight", "turn"};
-    std::string model;
+    WalkerOptions walker;
     bool json = false;
+    bool print_config = false;
   };
   auto o = std::make_shared<Options>();
   command->add_option("--modes", o->modes, "straight, turn (default: both)")->delimiter(',');
@@ -31,11 +33,16 @@ void AddGaitCheckCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--push-magnitude", o->gait.push_magnitude, "velocity impulse of a push, m/s (default 0.1)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--model", o->model, "MJCF file (default: the embedded carrot biped)");
+  AddWalkerOptions(*command, &o->walker);
+  command->add_flag("--print-walker-config", o->print_config,
+                    "print the walker's settings (defaults, or those of --walker-config) as YAML and exit");
   command->add_flag("--json", o->json, "print one JSON object on stdout");
   command->callback([o]() {
-    MujocoWalkerParams walker;
-    walker.model_path = o->model;
+    const MujocoWalkerParams walker = ResolveWalkerParams(o->walker);
+    if (o->print_config) {
+      std::cout << MujocoWalkerConfigYaml(walker);
+      return;
+    }
     auto runs = RunGaitCheck(o->gait, walker, LmpcParams{}, o->modes);
     if (!runs.ok()) Fail(runs.status().message());
     int falls = 0;

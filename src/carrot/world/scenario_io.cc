@@ -1,7 +1,5 @@
 #include "carrot/world/scenario_io.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -11,51 +9,17 @@
 #include <sstream>
 
 #include "carrot/core/atomic_file.h"
+#include "carrot/core/yaml_fields.h"
 #include "carrot/world/generator.h"
 
 namespace carrot {
 namespace {
 
-// Error raised while walking one YAML document; turned into a Status at the border.
-struct ParseError {
-  std::string entry;
-  std::string problem;
-};
-
-[[noreturn]] void Fail(const std::string& entry, const std::string& problem) { throw ParseError{entry, problem}; }
-
-std::string Join(const std::string& parent, const std::string& child) {
-  return parent.empty() ? child : parent + "." + child;
-}
-
-void RefuseUnknownKeys(const YAML::Node& node, const std::string& entry, const std::set<std::string>& allowed) {
-  for (const auto& item : node) {
-    const std::string key = item.first.as<std::string>();
-    if (!allowed.count(key)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      Fail(Join(entry, key), "unknown field (expected one of: " + list + ")");
-    }
-  }
-}
-
-YAML::Node Require(const YAML::Node& node, const std::string& key, const std::string& entry) {
-  const YAML::Node child = node[key];
-  if (!child) Fail(Join(entry, key), "missing field");
-  return child;
-}
-
-double Number(const YAML::Node& node, const std::string& entry) {
-  if (!node.IsScalar()) Fail(entry, "expected a number");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail(entry, "expected a number, got '" + node.Scalar() + "'");
-  }
-  if (!std::isfinite(value)) Fail(entry, "non-finite number");
-  return value;
-}
+using yaml::Fail;
+using yaml::Join;
+using yaml::Number;
+using yaml::RefuseUnknownKeys;
+using yaml::Require;
 
 Eigen::Vector2d Pair(const YAML::Node& node, const std::string& entry) {
   if (!node.IsSequence()) Fail(entry, "expected a list [x, y]");
@@ -172,7 +136,7 @@ StatusOr<std::vector<Scenario>> ParseScenarios(const std::string& yaml_text, con
     } else {
       scenarios.push_back(ParseOne(root, "", stem));
     }
-  } catch (const ParseError& error) {
+  } catch (const yaml::FieldError& error) {
     return Status::Error(source + ": " + error.entry + ": " + error.problem);
   } catch (const YAML::Exception& error) {
     return Status::Error(source + ": malformed entry: " + error.msg);
