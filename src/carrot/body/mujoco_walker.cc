@@ -20,6 +20,8 @@ namespace carrot {
 namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// 3 x nv, MuJoCo's layout; the fixed row count keeps products such as J qdot on the stack.
+using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
 
 constexpr int kBaseDofs = 6;  // the free joint of the torso
 
@@ -71,9 +73,9 @@ struct MujocoWalker::Impl {
   double beta = 0.0;
 
   // Workspace (no allocation in the 1 kHz loop).
-  RowMatrix mass_matrix, jac_com, jac_torso_lin, jac_torso_rot;
-  std::array<RowMatrix, 2> jac_foot_lin, jac_foot_rot;
-  RowMatrix contact_jac;               // 6 nc x nv
+  RowMatrix mass_matrix;
+  Jacobian jac_com, jac_torso_lin, jac_torso_rot;
+  std::array<Jacobian, 2> jac_foot_lin, jac_foot_rot;
   Eigen::VectorXd qvel, bias;
   struct Workspace {
     Eigen::MatrixXd kkt;
