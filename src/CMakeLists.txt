@@ -38,7 +38,8 @@ add_library(carrot_mpc STATIC
   carrot/mpc/qp_problem.cc
   carrot/mpc/alglib_qp.cc
   carrot/mpc/active_set_shortcut.cc
-  carrot/mpc/ipopt_qp.cc)
+  carrot/mpc/ipopt_qp.cc
+  carrot/mpc/ipopt_dense.cc)
 target_include_directories(carrot_mpc PRIVATE ${ALGLIB_INCLUDE_DIRS})
 target_link_libraries(carrot_mpc PUBLIC carrot_lip carrot_world PRIVATE ${ALGLIB_LIB} PkgConfig::IPOPT)
 

@@ -45,22 +45,17 @@ std::string SummaryTable(const Summary& s) {
 // Replays trial 0 of `scenario` on one MuJoCo walker that renders as it goes.
 void RenderFirstEpisode(const Scenario& scenario, const RunRequest& request, const std::string& folder, double period,
                         bool progress) {
-  MujocoWalkerParams params = request.stack.mujoco;
-  params.lip = request.stack.lip;
-  params.disturbances = request.stack.disturbances;
-  auto walker = MujocoWalker::Create(params);
-  auto planner = MakePlanner(request.planner, request.stack);
-  auto controller = MakeController(request.planner, request.stack);
-  if (!walker.ok()) Fail(walker.status().message());
-  if (!planner.ok()) Fail(planner.status().message());
-  if (!controller.ok()) Fail(controller.status().message());
-  if (Status recording = walker.value()->RecordFrames(folder, period); !recording.ok()) Fail(recording.message());
+  auto made = MakeStack(request.planner, "mujoco", request.stack);
+  if (!made.ok()) Fail(made.status().message());
+  WalkingStack& stack = made.value();
+  auto& walker = static_cast<MujocoWalker&>(*stack.walker);  // MakeWalker("mujoco") builds a MujocoWalker
+  if (Status recording = walker.RecordFrames(folder, period); !recording.ok()) Fail(recording.message());
   const EpisodeRunner runner(request.episode, request.reward);
-  const EpisodeResult result = runner.Run(scenario, *planner.value(), *controller.value(), *walker.value(),
-                                          MixSeed(request.seed, 0), 0);
+  const EpisodeResult result =
+      runner.Run(scenario, *stack.planner, *stack.controller, walker, MixSeed(request.seed, 0), 0);
   if (progress) {
     std::fprintf(stderr, "carrot: rendered %s (%s, %.1f s) as %d frames in %s\n", scenario.name.c_str(),
-                 OutcomeName(result.outcome), result.time_s, walker.value()->frames_written(), folder.c_str());
+                 OutcomeName(result.outcome), result.time_s, walker.frames_written(), folder.c_str());
   }
 }
 

@@ -29,14 +29,11 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
                                             CollectStats* stats, const CollectProgress& progress) {
   if (suite.empty()) return Status::Error("collect: the suite has no scenarios");
   if (options.transitions < 1) return Status::Error("collect: --transitions must be at least 1");
-  auto planner = MakePlanner("rrt-lmpc", options.stack);
-  if (!planner.ok()) return planner.status();
-  auto controller = MakeController("rrt-lmpc", options.stack);
-  if (!controller.ok()) return controller.status();
-  auto walker = MakeWalker("lip", options.stack);
-  if (!walker.ok()) return walker.status();
+  auto made = MakeStack("rrt-lmpc", "lip", options.stack);
+  if (!made.ok()) return made.status();
+  WalkingStack& stack = made.value();
   const SubgoalParams subgoal = SubgoalParamsFor(options.stack);
-  NavigationEnv env(*controller.value(), *walker.value(), options.episode, options.reward, OccupancyGridParams{},
+  NavigationEnv env(*stack.controller, *stack.walker, options.episode, options.reward, OccupancyGridParams{},
                     subgoal);
 
   DemoDataset dataset;
@@ -52,11 +49,11 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
     const int index = episode % static_cast<int>(suite.size());
     const uint64_t seed = MixSeed(options.seed, static_cast<uint64_t>(episode));
     before = env.Reset(suite[index], seed);
-    planner.value()->Reset(env.scenario(), seed);
+    stack.planner->Reset(env.scenario(), seed);
     ++stats->episodes;
     int step = 0;
     while (!env.done() && dataset.size() < options.transitions) {
-      const SubgoalCommand command = planner.value()->Plan(env.planner_observation());
+      const SubgoalCommand command = stack.planner->Plan(env.planner_observation());
       const StepResult& result = env.Step(command);
       const bool cut = !env.done() && dataset.size() + 1 == options.transitions;
       dataset.Add(before, command.action, result.reward.total, env.observation(), result.terminated,

@@ -11,13 +11,8 @@ namespace carrot {
 
 StatusOr<std::vector<EpisodeResult>> RunSuite(const std::vector<Scenario>& scenarios, const RunRequest& request,
                                               const ProgressCallback& progress) {
-  // Build once up front so a bad name fails before any thread starts.
-  {
-    auto planner = MakePlanner(request.planner, request.stack);
-    if (!planner.ok()) return planner.status();
-    auto walker = MakeWalker(request.walker, request.stack);
-    if (!walker.ok()) return walker.status();
-  }
+  // Build once up front so a bad name or file fails before any thread starts.
+  if (auto stack = MakeStack(request.planner, request.walker, request.stack); !stack.ok()) return stack.status();
   const int total = static_cast<int>(scenarios.size()) * request.trials;
   std::vector<EpisodeResult> results(total);
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -28,14 +23,13 @@ StatusOr<std::vector<EpisodeResult>> RunSuite(const std::vector<Scenario>& scena
   std::string error;
 
   auto worker = [&]() {
-    auto planner = MakePlanner(request.planner, request.stack);
-    auto controller = MakeController(request.planner, request.stack);
-    auto walker = MakeWalker(request.walker, request.stack);
-    if (!planner.ok() || !controller.ok() || !walker.ok()) {
+    auto made = MakeStack(request.planner, request.walker, request.stack);
+    if (!made.ok()) {
       std::lock_guard<std::mutex> lock(progress_mutex);
-      error = "cannot build the walking stack";
+      error = made.status().message();
       return;
     }
+    WalkingStack& stack = made.value();
     EpisodeParams traced = request.episode;
     traced.record_trace = true;
     const EpisodeRunner runner(request.episode, request.reward);
@@ -45,7 +39,7 @@ StatusOr<std::vector<EpisodeResult>> RunSuite(const std::vector<Scenario>& scena
       const int index = job % static_cast<int>(scenarios.size());
       const uint64_t seed = MixSeed(request.seed, static_cast<uint64_t>(trial) * 100000 + index);
       const EpisodeRunner& chosen = trial < request.trace_trials ? tracing_runner : runner;
-      results[job] = chosen.Run(scenarios[index], *planner.value(), *controller.value(), *walker.value(), seed, trial);
+      results[job] = chosen.Run(scenarios[index], *stack.planner, *stack.controller, *stack.walker, seed, trial);
       const int finished = ++done;
       if (progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);

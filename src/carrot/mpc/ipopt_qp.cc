@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "carrot/mpc/ipopt_dense.h"
 #include "carrot/mpc/qp_solvers.h"
 
 namespace carrot {
@@ -26,12 +27,7 @@ class QpNlp final : public Ipopt::TNLP {
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_hess,
                     IndexStyleEnum& style) override {
-    n = problem_.variables();
-    m = problem_.rows;
-    nnz_jac = n * m;
-    nnz_hess = n * (n + 1) / 2;
-    style = C_STYLE;
-    return true;
+    return ipopt_dense::NlpInfo(problem_.variables(), problem_.rows, n, m, nnz_jac, nnz_hess, style);
   }
 
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
@@ -75,32 +71,20 @@ class QpNlp final : public Ipopt::TNLP {
 
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* rows,
                   Ipopt::Index* cols, Ipopt::Number* values) override {
-    int k = 0;
-    for (int r = 0; r < m; ++r) {
-      for (int j = 0; j < n; ++j, ++k) {
-        if (values) {
-          values[k] = problem_.constraints(r, j);
-        } else {
-          rows[k] = r;
-          cols[k] = j;
-        }
-      }
+    if (values == nullptr) {
+      ipopt_dense::JacobianStructure(m, n, rows, cols);
+    } else {
+      ipopt_dense::JacobianValues(problem_.constraints.topRows(m), values);
     }
     return true;
   }
 
   bool eval_h(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number*,
               bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
-    int k = 0;
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j <= i; ++j, ++k) {
-        if (values) {
-          values[k] = obj_factor * problem_.hessian(i, j);
-        } else {
-          rows[k] = i;
-          cols[k] = j;
-        }
-      }
+    if (values == nullptr) {
+      ipopt_dense::HessianStructure(n, rows, cols);
+    } else {
+      ipopt_dense::HessianValues(problem_.hessian, obj_factor, values);
     }
     return true;
   }

@@ -15,6 +15,7 @@
 #include <mutex>
 
 #include "carrot/core/angles.h"
+#include "carrot/mpc/ipopt_dense.h"
 
 // IPOPT 3.11 (Debian's) times every internal task with two getrusage calls and cannot be told
 // not to; on virtual machines that syscall is slow, and it was half of each NMPC solve here
@@ -374,12 +375,7 @@ class NmpcNlp final : public Ipopt::TNLP {
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_hess,
                     IndexStyleEnum& style) override {
-    n = problem_.variables();
-    m = problem_.rows();
-    nnz_jac = n * m;
-    nnz_hess = n * (n + 1) / 2;
-    style = C_STYLE;
-    return true;
+    return ipopt_dense::NlpInfo(problem_.variables(), problem_.rows(), n, m, nnz_jac, nnz_hess, style);
   }
 
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
@@ -421,13 +417,10 @@ class NmpcNlp final : public Ipopt::TNLP {
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* rows,
                   Ipopt::Index* cols, Ipopt::Number* values) override {
     if (values == nullptr) {
-      for (int r = 0, k = 0; r < m; ++r)
-        for (int j = 0; j < n; ++j, ++k) rows[k] = r, cols[k] = j;
-      return true;
+      ipopt_dense::JacobianStructure(m, n, rows, cols);
+    } else {
+      ipopt_dense::JacobianValues(problem_.Jacobian(Eigen::Map<const Eigen::VectorXd>(x, n)), values);
     }
-    const Eigen::MatrixXd jacobian = problem_.Jacobian(Eigen::Map<const Eigen::VectorXd>(x, n));
-    for (int r = 0, k = 0; r < m; ++r)
-      for (int j = 0; j < n; ++j, ++k) values[k] = jacobian(r, j);
     return true;
   }
 
@@ -435,14 +428,12 @@ class NmpcNlp final : public Ipopt::TNLP {
               const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
               Ipopt::Number* values) override {
     if (values == nullptr) {
-      for (int i = 0, k = 0; i < n; ++i)
-        for (int j = 0; j <= i; ++j, ++k) rows[k] = i, cols[k] = j;
-      return true;
+      ipopt_dense::HessianStructure(n, rows, cols);
+    } else {
+      ipopt_dense::HessianValues(problem_.LagrangianHessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
+                                                            Eigen::Map<const Eigen::VectorXd>(lambda, m)),
+                                 1.0, values);
     }
-    const Eigen::MatrixXd h = problem_.LagrangianHessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
-                                                         Eigen::Map<const Eigen::VectorXd>(lambda, m));
-    for (int i = 0, k = 0; i < n; ++i)
-      for (int j = 0; j <= i; ++j, ++k) values[k] = h(i, j);
     return true;
   }
 

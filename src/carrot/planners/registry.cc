@@ -63,4 +63,18 @@ StatusOr<std::unique_ptr<Walker>> MakeWalker(const std::string& name, const Stac
   return Status::Error("unknown walker '" + name + "' (available: " + JoinNames(WalkerNames()) + ")");
 }
 
+StatusOr<WalkingStack> MakeStack(const std::string& planner, const std::string& walker, const StackOptions& options) {
+  WalkingStack stack;
+  auto made_planner = MakePlanner(planner, options);
+  if (!made_planner.ok()) return made_planner.status();
+  stack.planner = std::move(made_planner).value();
+  auto made_controller = MakeController(planner, options);
+  if (!made_controller.ok()) return made_controller.status();
+  stack.controller = std::move(made_controller).value();
+  auto made_walker = MakeWalker(walker, options);
+  if (!made_walker.ok()) return made_walker.status();
+  stack.walker = std::move(made_walker).value();
+  return stack;
+}
+
 }  // namespace carrot

@@ -36,4 +36,13 @@ StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, c
 StatusOr<std::unique_ptr<FootstepController>> MakeController(const std::string& planner, const StackOptions& options);
 StatusOr<std::unique_ptr<Walker>> MakeWalker(const std::string& name, const StackOptions& options);
 
+// One episode's walking stack: the subgoal planner, its footstep controller and the walker.
+struct WalkingStack {
+  std::unique_ptr<SubgoalPlanner> planner;
+  std::unique_ptr<FootstepController> controller;
+  std::unique_ptr<Walker> walker;
+};
+// The three above at once; the first that cannot be built gives the error.
+StatusOr<WalkingStack> MakeStack(const std::string& planner, const std::string& walker, const StackOptions& options);
+
 }  // namespace carrot
