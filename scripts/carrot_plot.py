@@ -427,6 +427,43 @@ def training_command(args):
     print(f"carrot_plot: wrote {path} and {base}.svg", file=sys.stderr)
 
 
+def frames_command(args):
+    manifest_path = os.path.join(args.folder, "frames.json")
+    if not os.path.isfile(manifest_path):
+        fail(f"{manifest_path}: not found (write frames with `carrot run --walker mujoco ... --frames DIR`)")
+    manifest = load_json(manifest_path)
+    count = manifest.get("frames", 0)
+    period = manifest.get("frame_period_s", 0.0)
+    if count < 1:
+        fail(f"{manifest_path}: no frames")
+    if args.count < 1:
+        fail("--count must be at least 1")
+    import matplotlib.image as mpimg
+    shown = min(args.count, count)
+    picks = sorted({round(i * (count - 1) / max(1, shown - 1)) for i in range(shown)})
+    columns = min(3, len(picks))
+    rows = (len(picks) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(3.3 * columns, 2.6 * rows + 0.4), squeeze=False)
+    for ax in axes.flat:
+        ax.axis("off")
+    for ax, index in zip(axes.flat, picks):
+        path = os.path.join(args.folder, f"frame-{index:05d}.png")
+        if not os.path.isfile(path):
+            fail(f"{path}: missing (frames.json lists {count})")
+        ax.imshow(mpimg.imread(path))
+        ax.set_title(f"t = {index * period:.1f} s", fontsize=8)
+    title = args.title or (f"{manifest.get('planner', '?')} on {manifest.get('scenario', '?')} in the MuJoCo walker "
+                           f"({manifest.get('outcome', '?')}, {manifest.get('time_s', 0.0):.1f} s)")
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    base, extension = os.path.splitext(args.out)
+    if extension not in ("", ".png"):
+        fail(f"--out {args.out}: give a .png name")
+    fig.savefig(base + ".png", dpi=args.dpi)
+    plt.close(fig)
+    print(f"carrot_plot: wrote {base}.png ({len(picks)} of {count} frames)", file=sys.stderr)
+
+
 def main():
     parser = argparse.ArgumentParser(prog="carrot plot", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -437,9 +474,17 @@ def main():
     training.add_argument("runs", nargs="+")
     training.add_argument("--out", required=True, help="figure file (.png; an .svg is written beside it)")
     training.add_argument("--window", type=int, default=100, help="moving-average window, episodes")
+    frames = sub.add_parser("frames", help="a contact sheet of `carrot run --frames DIR` frames")
+    frames.add_argument("folder")
+    frames.add_argument("--out", required=True, help="figure file (.png)")
+    frames.add_argument("--count", type=int, default=6, help="frames shown, evenly spaced over the episode")
+    frames.add_argument("--title", help="figure title (default: planner, scenario, outcome)")
+    frames.add_argument("--dpi", type=int, default=100)
     args = parser.parse_args()
     if args.command == "evaluation":
         evaluation_command(args)
+    elif args.command == "frames":
+        frames_command(args)
     else:
         training_command(args)
 

@@ -26,3 +26,4 @@ target_compile_definitions(cli_test PRIVATE CARROT_BINARY="$<TARGET_FILE:carrot>
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test carrot)
 carrot_test(body_test body/mujoco_walker_test.cc body/walker_config_test.cc)
+target_link_libraries(body_test PRIVATE ${LODEPNG_LIBRARY})

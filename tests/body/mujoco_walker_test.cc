@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <lodepng.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 #include "carrot/mpc/lmpc.h"
@@ -171,6 +174,28 @@ TEST(MujocoWalker, RendersFramesOffscreen) {
   char signature[8] = {};
   frame.read(signature, 8);
   EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+
+  // The scenario is drawn in: a disc obstacle beside the robot shows up as its colour.
+  auto red_pixels = [](const std::string& path) {
+    unsigned char* rgb = nullptr;
+    unsigned width = 0, height = 0;
+    EXPECT_EQ(lodepng_decode24_file(&rgb, &width, &height, path.c_str()), 0u) << path;
+    int count = 0;
+    for (unsigned i = 0; rgb != nullptr && i < width * height; ++i) {
+      const int r = rgb[3 * i], g = rgb[3 * i + 1], b = rgb[3 * i + 2];
+      count += (r > g + 60 && r > b + 60) ? 1 : 0;
+    }
+    std::free(rgb);
+    return count;
+  };
+  const std::string drawn = ::testing::TempDir() + "/carrot-frames-drawn";
+  auto scene = MakeWalker();
+  ASSERT_TRUE(scene->RecordFrames(drawn, 0.1, 160, 120).ok());
+  scene->ShowInFrames({Obstacle::MakeCircle({{0.0, -1.2}, 0.5}).value()}, Eigen::Vector2d(3.0, 0.0), 0.3);
+  scene->Advance(0.05);
+  ASSERT_EQ(scene->frames_written(), 1);
+  EXPECT_EQ(red_pixels(folder + "/frame-00000.png"), 0);
+  EXPECT_GT(red_pixels(drawn + "/frame-00000.png"), 200);  // of 19 200
 }
 
 }  // namespace

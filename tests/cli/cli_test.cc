@@ -93,6 +93,16 @@ TEST(Cli, MujocoWalkerRunsThePlannersAndWritesJointTrajectoriesAndFrames) {
   EXPECT_EQ(episode["joints"]["torque_nm"].size(), episode["joints"]["t"].size());
   EXPECT_TRUE(std::filesystem::exists(frames / "frame-00000.png"));
   EXPECT_TRUE(std::filesystem::exists(frames / "frame-00002.png"));  // t = 0, 1, 2 s at least
+  std::ifstream manifest_file(frames / "frames.json");
+  const nlohmann::json manifest = nlohmann::json::parse(manifest_file);
+  EXPECT_EQ(manifest["scenario"], "m0");
+  EXPECT_EQ(manifest["outcome"], "success");
+  EXPECT_GE(manifest["frames"].get<int>(), 3);
+  EXPECT_DOUBLE_EQ(manifest["frame_period_s"].get<double>(), 1.0);
+  const auto sheet = std::filesystem::path(testing::TempDir()) / "mujoco-sheet.png";
+  EXPECT_EQ(RunCarrot("plot frames " + frames.string() + " --out " + sheet.string() + " --count 3", true).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(sheet));
+  EXPECT_NE(RunCarrot("plot frames " + out.string() + " --out " + sheet.string(), true).exit_code, 0);  // no frames.json
   // --frames is for the full-body walker only; a bad model file names itself.
   EXPECT_NE(RunCarrot("run --planner lmpc --scenario " + path.string() + " --frames " + frames.string(), true).exit_code, 0);
   const CommandResult bad_model =

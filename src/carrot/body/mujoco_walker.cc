@@ -534,7 +534,16 @@ struct MujocoWalker::Impl {
       next_record += params.record_period;
     }
     if (renderer && data->time >= next_frame - 1e-9) {
-      renderer->Capture(model, data, torso);
+      std::vector<SceneMarker> footstep;
+      if (!standing && !swing_landed) {
+        SceneMarker sole;
+        sole.position = {swing_target.x(), swing_target.y(), 0.002};
+        sole.size = {0.13, 0.06, 0.002};
+        sole.yaw = step_start_heading + params.lip.step_duration * state.turn_rate;
+        sole.rgba = {1.0f, 0.55f, 0.1f, 0.9f};
+        footstep.push_back(sole);
+      }
+      renderer->Capture(model, data, torso, footstep);
       next_frame += frame_period;
     }
   }
@@ -629,6 +638,56 @@ Status MujocoWalker::RecordFrames(const std::string& folder, double period, int 
   impl_->frame_period = period;
   impl_->next_frame = impl_->data->time;
   return Status::Ok();
+}
+
+void MujocoWalker::ShowInFrames(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal, double goal_radius) {
+  if (!impl_->renderer) return;
+  constexpr double kHeight = 1.0;  // m, drawn height of an obstacle
+  const std::array<float, 4> colour = {0.75f, 0.35f, 0.25f, 0.85f};
+  std::vector<SceneMarker> markers;
+  SceneMarker disc;
+  disc.type = mjGEOM_CYLINDER;
+  disc.position = {goal.x(), goal.y(), 0.002};
+  disc.size = {goal_radius, goal_radius, 0.002};
+  disc.rgba = {0.2f, 0.8f, 0.3f, 0.8f};
+  markers.push_back(disc);
+  for (const Obstacle& obstacle : obstacles) {
+    SceneMarker marker;
+    marker.rgba = colour;
+    switch (obstacle.type()) {
+      case ShapeType::kCircle: {
+        const Circle& c = obstacle.circle();
+        marker.type = mjGEOM_CYLINDER;
+        marker.position = {c.center.x(), c.center.y(), kHeight / 2};
+        marker.size = {c.radius, c.radius, kHeight / 2};
+        markers.push_back(marker);
+        break;
+      }
+      case ShapeType::kEllipse: {
+        const Ellipse& e = obstacle.ellipse();
+        marker.type = mjGEOM_ELLIPSOID;
+        marker.position = {e.center.x(), e.center.y(), kHeight / 2};
+        marker.size = {e.radii.x(), e.radii.y(), kHeight / 2};
+        marker.yaw = e.angle;
+        markers.push_back(marker);
+        break;
+      }
+      case ShapeType::kPolygon: {  // one thin wall per edge
+        const auto& v = obstacle.polygon().vertices;
+        for (size_t i = 0; i < v.size(); ++i) {
+          const Eigen::Vector2d a = v[i], b = v[(i + 1) % v.size()];
+          const Eigen::Vector2d mid = 0.5 * (a + b), edge = b - a;
+          marker.type = mjGEOM_BOX;
+          marker.position = {mid.x(), mid.y(), kHeight / 2};
+          marker.size = {0.5 * edge.norm(), 0.03, kHeight / 2};
+          marker.yaw = std::atan2(edge.y(), edge.x());
+          markers.push_back(marker);
+        }
+        break;
+      }
+    }
+  }
+  impl_->renderer->set_markers(std::move(markers));
 }
 
 int MujocoWalker::frames_written() const { return impl_->renderer ? impl_->renderer->frames() : 0; }

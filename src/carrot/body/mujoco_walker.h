@@ -18,6 +18,7 @@
 #include "carrot/core/status.h"
 #include "carrot/sim/lip_walker.h"
 #include "carrot/sim/walker.h"
+#include "carrot/world/geometry.h"
 
 namespace carrot {
 
@@ -106,6 +107,10 @@ class MujocoWalker final : public Walker {
   // context can be made on this machine.
   Status RecordFrames(const std::string& folder, double period, int width = 640, int height = 480);
   int frames_written() const;
+  // Draws the scenario into the frames (decoration only; the physics has just the robot and the
+  // floor): obstacles as 1 m high solids, the goal as a green disc of the goal tolerance's
+  // radius. The planned footstep of the step in progress is always drawn, as an orange sole.
+  void ShowInFrames(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal, double goal_radius);
 
  private:
   struct Impl;

@@ -3,10 +3,12 @@
 #include <GL/osmesa.h>
 #include <lodepng.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <utility>
 
 namespace carrot {
 
@@ -52,8 +54,8 @@ StatusOr<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::Create(const mjM
   mjv_defaultOption(&gl.option);
   mjv_defaultCamera(&gl.camera);
   gl.camera.type = mjCAMERA_TRACKING;
-  gl.camera.distance = 4.0;
-  gl.camera.elevation = -20.0;
+  gl.camera.distance = 6.0;
+  gl.camera.elevation = -30.0;
   gl.camera.azimuth = 135.0;
   mjr_defaultContext(&gl.render);
   mjr_makeContext(model, &gl.render, mjFONTSCALE_100);
@@ -68,11 +70,22 @@ StatusOr<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::Create(const mjM
 
 OffscreenRenderer::~OffscreenRenderer() = default;
 
-Status OffscreenRenderer::Capture(const mjModel* model, mjData* data, int track_body) {
+Status OffscreenRenderer::Capture(const mjModel* model, mjData* data, int track_body,
+                                  const std::vector<SceneMarker>& extra) {
   Gl& gl = *gl_;
   gl.camera.trackbodyid = track_body;
   const mjrRect viewport = {0, 0, width_, height_};
   mjv_updateScene(model, data, &gl.option, nullptr, &gl.camera, mjCAT_ALL, &gl.scene);
+  for (const std::vector<SceneMarker>* list : {&std::as_const(markers_), &extra}) {
+    for (const SceneMarker& marker : *list) {
+      if (gl.scene.ngeom >= gl.scene.maxgeom) break;
+      const double c = std::cos(marker.yaw), s = std::sin(marker.yaw);
+      const mjtNum rotation[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+      mjvGeom* geom = gl.scene.geoms + gl.scene.ngeom++;
+      mjv_initGeom(geom, marker.type, marker.size.data(), marker.position.data(), rotation, marker.rgba.data());
+      geom->category = mjCAT_DECOR;
+    }
+  }
   mjr_render(viewport, &gl.scene, &gl.render);
   mjr_readPixels(rgb_.data(), nullptr, viewport, &gl.render);
   const size_t row = static_cast<size_t>(width_) * 3;

@@ -3,6 +3,7 @@
 // from a camera that tracks one body. Private to the body module.
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,16 @@
 #include "carrot/core/status.h"
 
 namespace carrot {
+
+// A decoration drawn into every frame (not part of the physics): an obstacle, the goal, a
+// planned footstep.
+struct SceneMarker {
+  int type = mjGEOM_BOX;                        // mjtGeom
+  std::array<double, 3> position{};             // m, world frame
+  std::array<double, 3> size{};                 // MuJoCo's geom size for `type`
+  double yaw = 0.0;                             // rad, about the vertical
+  std::array<float, 4> rgba{0.8f, 0.3f, 0.2f, 1.0f};
+};
 
 class OffscreenRenderer {
  public:
@@ -21,8 +32,11 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  // Renders the current state, the camera following `track_body`, and writes the next frame.
-  Status Capture(const mjModel* model, mjData* data, int track_body);
+  // Renders the current state, the camera following `track_body`, with the fixed markers and
+  // `extra` ones, and writes the next frame.
+  Status Capture(const mjModel* model, mjData* data, int track_body, const std::vector<SceneMarker>& extra = {});
+  // Markers drawn in every frame from now on.
+  void set_markers(std::vector<SceneMarker> markers) { markers_ = std::move(markers); }
   int frames() const { return frames_; }
 
  private:
@@ -33,6 +47,7 @@ class OffscreenRenderer {
   int width_ = 0, height_ = 0;
   int frames_ = 0;
   std::vector<unsigned char> rgb_, flipped_;
+  std::vector<SceneMarker> markers_;
 };
 
 }  // namespace carrot

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "carrot/body/mujoco_walker.h"
 #include "carrot/core/atomic_file.h"
 #include "carrot/eval/benchmarks.h"
@@ -50,9 +52,16 @@ void RenderFirstEpisode(const Scenario& scenario, const RunRequest& request, con
   WalkingStack& stack = made.value();
   auto& walker = static_cast<MujocoWalker&>(*stack.walker);  // MakeWalker("mujoco") builds a MujocoWalker
   if (Status recording = walker.RecordFrames(folder, period); !recording.ok()) Fail(recording.message());
+  walker.ShowInFrames(scenario.obstacles, scenario.goal, request.episode.goal_tolerance);
   const EpisodeRunner runner(request.episode, request.reward);
   const EpisodeResult result =
       runner.Run(scenario, *stack.planner, *stack.controller, walker, MixSeed(request.seed, 0), 0);
+  const nlohmann::json manifest = {{"format", "carrot-frames"},       {"scenario", scenario.name},
+                                   {"planner", request.planner},       {"outcome", OutcomeName(result.outcome)},
+                                   {"time_s", result.time_s},          {"frame_period_s", period},
+                                   {"frames", walker.frames_written()}};
+  const Status written = WriteFileAtomically(std::filesystem::path(folder) / "frames.json", manifest.dump(1));
+  if (!written.ok()) Fail(written.message());
   if (progress) {
     std::fprintf(stderr, "carrot: rendered %s (%s, %.1f s) as %d frames in %s\n", scenario.name.c_str(),
                  OutcomeName(result.outcome), result.time_s, walker.frames_written(), folder.c_str());

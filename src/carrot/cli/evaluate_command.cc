@@ -303,12 +303,12 @@ figures/*.png and *.svg, report.html.)");
 }
 
 void AddPlotCommand(CLI::App& app) {
-  auto* command = app.add_subcommand("plot", "Draw figures again: `plot evaluation DIR` or `plot training RUN... --out FILE.png`");
+  auto* command = app.add_subcommand("plot", "Draw figures: `plot evaluation DIR`, `plot training RUN... --out FILE.png` or `plot frames DIR --out FILE.png`");
   command->allow_extras();
   command->prefix_command();
   command->callback([command]() {
     const auto arguments = command->remaining();
-    if (arguments.empty()) Fail("plot: give `evaluation DIR` or `training RUN... --out FILE.png`");
+    if (arguments.empty()) Fail("plot: give `evaluation DIR`, `training RUN... --out FILE.png` or `frames DIR --out FILE.png`");
     if (const int code = RunPlotScript(arguments); code != 0) Exit(code);
   });
 }
