@@ -270,6 +270,19 @@ TEST(Cli, EvaluateWritesEveryArtefactAndReportsAFailedMethod) {
   EXPECT_EQ(images, 4u);
   EXPECT_NE(report.find("<table>"), std::string::npos);
 
+  // --resume reuses the finished runs, and refuses settings that differ from theirs.
+  const std::string again = "evaluate --suite " + (root / "suite").string() + " --methods lmpc --reference lmpc --no-figures --out " +
+                            out.string() + " --resume";
+  const CommandResult resumed = RunCarrot(again + " --trials 1", true);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("reused"), std::string::npos) << resumed.output;
+  const CommandResult changed = RunCarrot(again + " --trials 1 --seed 7", true);
+  EXPECT_NE(changed.exit_code, 0);
+  EXPECT_NE(changed.output.find("settings.json: seed was 1, now 7"), std::string::npos) << changed.output;
+  const CommandResult walker = RunCarrot(again + " --trials 1 --walker mujoco", true);
+  EXPECT_NE(walker.exit_code, 0);
+  EXPECT_NE(walker.output.find("walker was \"lip\", now \"mujoco\""), std::string::npos) << walker.output;
+
   // Bad input: one line naming the problem, non-zero exit.
   const CommandResult bad = RunCarrot("evaluate --suite no/such --out " + out.string(), true);
   EXPECT_NE(bad.exit_code, 0);

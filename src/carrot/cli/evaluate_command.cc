@@ -11,6 +11,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "carrot/cli/commands.h"
 #include "carrot/cli/common.h"
 #include "carrot/cli/plot_script.h"
@@ -100,6 +102,50 @@ Status LoadRunFile(const fs::path& run_file, int total, MethodResult* result) {
   result->episodes = std::move(episodes.value());
   result->summary = Summarise(result->episodes, result->method, result->suite);
   return Status::Ok();
+}
+
+// What the (method, suite) runs in --out depend on, kept in OUT/settings.json so that --resume
+// never mixes runs made under other settings (methods and suites may be added on a resume).
+nlohmann::json RunSettings(const EvaluateOptions& o, const Evaluation& e) {
+  nlohmann::json settings = {{"format", "carrot-evaluation-settings"},
+                             {"walker", o.walker},
+                             {"model", o.walker == "mujoco" ? o.walker_options.model : ""},
+                             {"walker_config", o.walker == "mujoco" ? o.walker_options.config : ""},
+                             {"trials", o.trials},
+                             {"seed", o.seed},
+                             {"max_steps", o.max_steps},
+                             {"methods", nlohmann::json::object()},
+                             {"suites", nlohmann::json::object()}};
+  for (const auto& m : e.methods) settings["methods"][m.name] = {{"planner", m.planner}, {"policy", m.policy_path}};
+  for (const auto& s : e.suites) settings["suites"][s.name] = s.source;
+  return settings;
+}
+
+void RecordRunSettings(const EvaluateOptions& o, const Evaluation& e) {
+  const fs::path path = fs::path(o.out) / "settings.json";
+  nlohmann::json settings = RunSettings(o, e);
+  if (o.resume && fs::is_regular_file(path)) {
+    std::ifstream file(path);
+    const nlohmann::json before = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
+    if (before.is_discarded() || !before.is_object()) Fail(path.string() + ": not a JSON object");
+    const std::string advice = "; rerun without --resume or use another --out";
+    for (const char* key : {"walker", "model", "walker_config", "trials", "seed", "max_steps"}) {
+      if (before.contains(key) && before[key] != settings[key])
+        Fail("evaluate --resume: " + path.string() + ": " + key + " was " + before[key].dump() + ", now " +
+             settings[key].dump() + advice);
+    }
+    for (const char* group : {"methods", "suites"}) {
+      if (!before.contains(group) || !before[group].is_object()) continue;
+      for (const auto& [name, value] : before[group].items()) {
+        if (settings[group].contains(name) && settings[group][name] != value)
+          Fail("evaluate --resume: " + path.string() + ": " + group + "." + name + " was " + value.dump() + ", now " +
+               settings[group][name].dump() + advice);
+        settings[group][name] = settings[group].value(name, value);  // keep the earlier ones' record
+      }
+    }
+  }
+  const Status written = WriteFileAtomically(path, settings.dump(1));
+  if (!written.ok()) Fail(written.message());
 }
 
 MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const EvaluatedSuite& suite, int index,
@@ -268,6 +314,7 @@ figures/*.png and *.svg, report.html.)");
     std::error_code error;
     fs::create_directories(o->out, error);
     if (error) Fail("evaluate: cannot create " + o->out + ": " + error.message());
+    RecordRunSettings(*o, evaluation);
 
     const int count = static_cast<int>(evaluation.methods.size() * evaluation.suites.size());
     int index = 0;
