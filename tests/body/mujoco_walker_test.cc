@@ -59,11 +59,11 @@ TEST(MujocoWalker, BadModelFileIsReportedWithItsName) {
 TEST(MujocoWalker, StandsFiveSeconds) {
   auto walker = MakeWalker();
   walker->Reset(RestingState(Eigen::Vector2d(1.0, 2.0), 0.3), 1);
-  // A reset stands the left sole on the start and ends with the CoM half way from the feet's
-  // midpoint to it: 0.05 m to the right of the heading.
+  // A reset stands the left sole on the start and ends with the CoM 65 % of the way from the
+  // feet's midpoint to it: 0.035 m to the right of the heading.
   const Eigen::Vector2d right(std::sin(0.3), -std::cos(0.3));
   EXPECT_LT((walker->state().stance_foot - Eigen::Vector2d(1.0, 2.0)).norm(), 0.005);
-  EXPECT_LT((walker->state().com.position - (Eigen::Vector2d(1.0, 2.0) + 0.05 * right)).norm(), 0.005);
+  EXPECT_LT((walker->state().com.position - (Eigen::Vector2d(1.0, 2.0) + 0.035 * right)).norm(), 0.005);
   EXPECT_LT(walker->state().com.velocity.norm(), 0.01);
   // Standing holds the CoM above the midpoint, 0.10 m right of the left sole.
   walker->Stand(5.0);
@@ -112,14 +112,14 @@ TEST(MujocoWalker, StraightWalkLandsEveryFootOnItsFootstep) {
   EXPECT_GE(walker->joint_trace()->samples.size(), 400u);  // every 10 ms for > 4 s
 }
 
-// train-29 from rest: the measured full-body state leaves the LMPC's feasible set at the last
-// re-solve of the fourth step (the LIP walker would end the episode there, SPEC 7); the walker
-// lands on the last usable plan's footstep instead and the goal is reached.
+// unseen-00: the measured full-body state leaves the LMPC's feasible set at the last re-solve of
+// two steps (the LIP walker would end the episode at the first, SPEC 7); the walker lands on the
+// last usable plan's footsteps instead and the goal is reached.
 TEST(MujocoWalker, WalksTheLastPlanThroughAnInfeasibleTouchdownToTheGoal) {
   auto walker = MakeWalker();
   Lmpc lmpc;
   NavigationEnv env(lmpc, *walker);
-  const Scenario scenario = GenerateSuite(SuiteKind::kTrain, kTrainSeed).at(29);
+  const Scenario scenario = GenerateSuite(SuiteKind::kUnseen, kUnseenSeed).at(0);
   GoalDirectPlanner planner;
   env.Reset(scenario, 1);
   planner.Reset(scenario, 1);

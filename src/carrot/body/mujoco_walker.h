@@ -34,7 +34,7 @@ struct MujocoWalkerParams {
   double late_touchdown_phase = 0.9; // unless the step is this far through
   double fall_height = 0.6;          // fall when the torso frame drops below this height, m (standing: 1.1 m)
   double fall_tilt = 0.6;            // fall when the torso tilts beyond this angle from upright, rad (34 deg)
-  double start_shift = 0.5;          // fraction of the way from the feet's midpoint to the left sole the CoM moves before walking
+  double start_shift = 0.65;         // fraction of the way from the feet's midpoint to the left sole the CoM moves before walking
   double settle_time = 1.5;          // after reset, double support while the CoM moves above the left sole (not episode time), s
   double record_period = 0.01;       // joint samples while recording, s
   // Task gains (stiffness 1/s^2, damping 1/s) and weights of the least-squares problem.

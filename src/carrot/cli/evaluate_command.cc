@@ -252,14 +252,14 @@ int RunPlotScript(const std::vector<std::string>& arguments) {
 void AddEvaluateCommand(CLI::App& app, int argc, char** argv) {
   auto* command = app.add_subcommand("evaluate", "Run every method on every suite and write tables, figures and report.html");
   command->footer(R"(
-Methods: lmpc, rrt-lmpc (model-based), sac-demo, sac, ppo, cql (the committed policies under
+Methods: lmpc, rrt-lmpc, nmpc (model-based), sac-demo, sac, ppo, cql (the committed policies under
 policies/), any run folder or policy file, or NAME=PATH. Each (method, suite) runs as its own
 `carrot run` process: one that fails is reported as failed and the others go on.
 Writes to --out: results.json, results.md (also printed), runs/*.json, traces/ (trial 0),
 figures/*.png and *.svg, report.html.)");
   auto o = std::make_shared<EvaluateOptions>();
   command->add_option("--suite", o->suites, "comma-separated suites: train, unseen, or files / folders (default train,unseen)");
-  command->add_option("--methods", o->methods, "comma-separated methods (default: lmpc, rrt-lmpc and every committed policy)");
+  command->add_option("--methods", o->methods, "comma-separated methods (default: lmpc, rrt-lmpc, nmpc and every committed policy)");
   command->add_option("--trials", o->trials, "full passes over each suite (default 4)")->check(CLI::Range(1, 1000));
   command->add_option("--out", o->out, "output folder")->required();
   command->add_option("--seed", o->seed, "base seed (the same for every method, so trials match)");
