@@ -145,6 +145,10 @@ TEST(Cli, WalkerConfigFileSetsTheControllerAndBadOnesNameTheirField) {
   EXPECT_EQ(json["episodes"][0]["outcome"], "fall");
   EXPECT_EQ(json["episodes"][0]["steps"], 1);
 
+  const CommandResult lip = RunCarrot("run --planner lmpc --scenario " + scenario.string() + " --walker-config " + config.string(), true);
+  EXPECT_NE(lip.exit_code, 0);
+  EXPECT_NE(lip.output.find("--walker-config needs --walker mujoco"), std::string::npos) << lip.output;
+
   const auto typo = TempFile("walker-typo.yaml", "swing_hieght: 0.1\n");
   const CommandResult bad = RunCarrot("gait-check --walker-config " + typo.string(), true);
   EXPECT_NE(bad.exit_code, 0);

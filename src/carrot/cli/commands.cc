@@ -172,6 +172,7 @@ void AddRunCommand(CLI::App& app) {
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;
     if (!o->frames.empty() && o->walker != "mujoco") Fail("run: --frames needs --walker mujoco");
+    RequireMujocoForWalkerOptions("run", o->walker, o->walker_options);
 
     const bool progress = !o->quiet;
     auto results = RunSuite(scenarios.value(), request, [&](const EpisodeResult& e, int done, int total) {

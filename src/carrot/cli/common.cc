@@ -32,6 +32,12 @@ void AddWalkerOptions(CLI::App& command, WalkerOptions* walker) {
                      "--walker mujoco: YAML file of controller settings (keys: docs/mujoco.md, or gait-check --print-walker-config)");
 }
 
+void RequireMujocoForWalkerOptions(const std::string& command, const std::string& walker, const WalkerOptions& options) {
+  if (walker == "mujoco") return;
+  if (!options.model.empty()) Fail(command + ": --model needs --walker mujoco");
+  if (!options.config.empty()) Fail(command + ": --walker-config needs --walker mujoco");
+}
+
 MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker) {
   MujocoWalkerParams params;
   if (!walker.config.empty()) {

@@ -22,6 +22,8 @@ struct WalkerOptions {
   std::string config;  // YAML settings (body/walker_config.h)
 };
 void AddWalkerOptions(CLI::App& command, WalkerOptions* walker);
+// Fails when --model or --walker-config is given for another walker than mujoco.
+void RequireMujocoForWalkerOptions(const std::string& command, const std::string& walker, const WalkerOptions& options);
 // The defaults, then the settings file, then --model; a bad file fails with its own error.
 MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker);
 // The same options again, for a `carrot run` started by another command.

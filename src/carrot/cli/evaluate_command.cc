@@ -282,6 +282,7 @@ figures/*.png and *.svg, report.html.)");
     evaluation.machine = MachineDescription();
     evaluation.command = command_line;
     evaluation.walker = o->walker;
+    RequireMujocoForWalkerOptions("evaluate", o->walker, o->walker_options);
     if (o->walker == "mujoco") ResolveWalkerParams(o->walker_options);  // a bad settings file fails here, once
     evaluation.trials = o->trials;
     evaluation.seed = o->seed;
