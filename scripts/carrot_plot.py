@@ -427,6 +427,25 @@ def training_command(args):
     print(f"carrot_plot: wrote {path} and {base}.svg", file=sys.stderr)
 
 
+def write_animation(args, manifest, count, period):
+    """Every frame, scaled, as an animated GIF playing at --speed times real time."""
+    from PIL import Image
+    if args.speed <= 0 or not 0 < args.scale <= 1:
+        fail("--speed must be positive and --scale in (0, 1]")
+    images = []
+    for index in range(count):
+        path = os.path.join(args.folder, f"frame-{index:05d}.png")
+        if not os.path.isfile(path):
+            fail(f"{path}: missing (frames.json lists {count})")
+        with Image.open(path) as image:
+            size = (max(1, round(image.width * args.scale)), max(1, round(image.height * args.scale)))
+            images.append(image.convert("RGB").resize(size, Image.LANCZOS).quantize(colors=128))
+    duration_ms = max(20, round(1000.0 * period / args.speed))
+    images[0].save(args.out, save_all=True, append_images=images[1:], duration=duration_ms, loop=0, optimize=True)
+    print(f"carrot_plot: wrote {args.out} ({count} frames, {duration_ms} ms each, "
+          f"{manifest.get('scenario', '?')})", file=sys.stderr)
+
+
 def frames_command(args):
     manifest_path = os.path.join(args.folder, "frames.json")
     if not os.path.isfile(manifest_path):
@@ -436,6 +455,12 @@ def frames_command(args):
     period = manifest.get("frame_period_s", 0.0)
     if count < 1:
         fail(f"{manifest_path}: no frames")
+    base, extension = os.path.splitext(args.out)
+    if extension not in ("", ".png", ".gif"):
+        fail(f"--out {args.out}: give a .png (contact sheet) or .gif (animation) name")
+    if extension == ".gif":
+        write_animation(args, manifest, count, period)
+        return
     if args.count < 1:
         fail("--count must be at least 1")
     import matplotlib.image as mpimg
@@ -456,9 +481,6 @@ def frames_command(args):
                            f"({manifest.get('outcome', '?')}, {manifest.get('time_s', 0.0):.1f} s)")
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-    base, extension = os.path.splitext(args.out)
-    if extension not in ("", ".png"):
-        fail(f"--out {args.out}: give a .png name")
     fig.savefig(base + ".png", dpi=args.dpi)
     plt.close(fig)
     print(f"carrot_plot: wrote {base}.png ({len(picks)} of {count} frames)", file=sys.stderr)
@@ -476,10 +498,12 @@ def main():
     training.add_argument("--window", type=int, default=100, help="moving-average window, episodes")
     frames = sub.add_parser("frames", help="a contact sheet of `carrot run --frames DIR` frames")
     frames.add_argument("folder")
-    frames.add_argument("--out", required=True, help="figure file (.png)")
+    frames.add_argument("--out", required=True, help="a .png contact sheet or a .gif animation of every frame")
     frames.add_argument("--count", type=int, default=6, help="frames shown, evenly spaced over the episode")
     frames.add_argument("--title", help="figure title (default: planner, scenario, outcome)")
     frames.add_argument("--dpi", type=int, default=100)
+    frames.add_argument("--speed", type=float, default=1.0, help=".gif: playback speed, times real time")
+    frames.add_argument("--scale", type=float, default=0.5, help=".gif: image size, fraction of the frames'")
     args = parser.parse_args()
     if args.command == "evaluation":
         evaluation_command(args)

@@ -20,6 +20,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev  # the full-body walker (MuJoCo 2.2; its CMake config names qhull's headers)
   libosmesa6-dev liblodepng-dev  # offscreen frames of the full-body walker (software GL, PNG)
   python3-matplotlib       # figures (scripts/carrot_plot.py, compiled into carrot)
+  python3-pil              # GIF animations of MuJoCo frames (carrot plot frames DIR --out F.gif)
   python3-markdown         # tables of report.html
 )
 

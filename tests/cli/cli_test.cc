@@ -102,6 +102,12 @@ TEST(Cli, MujocoWalkerRunsThePlannersAndWritesJointTrajectoriesAndFrames) {
   const auto sheet = std::filesystem::path(testing::TempDir()) / "mujoco-sheet.png";
   EXPECT_EQ(RunCarrot("plot frames " + frames.string() + " --out " + sheet.string() + " --count 3", true).exit_code, 0);
   EXPECT_TRUE(std::filesystem::exists(sheet));
+  const auto animation = std::filesystem::path(testing::TempDir()) / "mujoco-run.gif";
+  EXPECT_EQ(RunCarrot("plot frames " + frames.string() + " --out " + animation.string() + " --speed 4", true).exit_code, 0);
+  std::ifstream gif(animation, std::ios::binary);
+  char magic[4] = {};
+  gif.read(magic, 4);
+  EXPECT_EQ(std::string(magic, 4), "GIF8");
   EXPECT_NE(RunCarrot("plot frames " + out.string() + " --out " + sheet.string(), true).exit_code, 0);  // no frames.json
   // --frames is for the full-body walker only; a bad model file names itself.
   EXPECT_NE(RunCarrot("run --planner lmpc --scenario " + path.string() + " --frames " + frames.string(), true).exit_code, 0);
