@@ -329,6 +329,9 @@ struct MujocoWalker::Impl {
 
   double Tilt() const { return std::acos(std::clamp(TorsoRotation()(2, 2), -1.0, 1.0)); }
 
+  // The swing foot's yaw at touchdown: the heading at the end of the step in progress.
+  double LandingYaw() const { return step_start_heading + params.lip.step_duration * state.turn_rate; }
+
   // One control period: task references, the least-squares solve, torques, integration.
   void ControlStep(bool count_time) {
     mj_step1(model, data);
@@ -417,8 +420,7 @@ struct MujocoWalker::Impl {
       const Eigen::Vector3d v = jac_foot_lin[side] * qvel;
       swing_acceleration.head<3>() = a_ref + params.swing_kp * (p_ref - p) + params.swing_kd * (v_ref - v);
       // Yaw: from lift-off to the heading at the end of the step.
-      const double landing_yaw = step_start_heading + step_time * state.turn_rate;
-      const double yaw_delta = WrapAngle(landing_yaw - swing_start_yaw);
+      const double yaw_delta = WrapAngle(LandingYaw() - swing_start_yaw);
       const double yaw_ref = swing_start_yaw + yaw_delta * blend.value;
       const Eigen::Vector3d omega_ref(0, 0, yaw_delta * blend.first * rate);
       const Eigen::Vector3d alpha_ref(0, 0, yaw_delta * blend.second * rate2);
@@ -535,11 +537,12 @@ struct MujocoWalker::Impl {
     }
     if (renderer && data->time >= next_frame - 1e-9) {
       std::vector<SceneMarker> footstep;
-      if (!standing && !swing_landed) {
+      if (!standing && !swing_landed) {  // the planned footstep, drawn as the swing foot's sole
+        const mjtNum* sole_size = model->geom_size + 3 * sole_geom[swing_side()];
         SceneMarker sole;
         sole.position = {swing_target.x(), swing_target.y(), 0.002};
-        sole.size = {0.13, 0.06, 0.002};
-        sole.yaw = step_start_heading + params.lip.step_duration * state.turn_rate;
+        sole.size = {sole_size[0], sole_size[1], 0.002};
+        sole.yaw = LandingYaw();
         sole.rgba = {1.0f, 0.55f, 0.1f, 0.9f};
         footstep.push_back(sole);
       }

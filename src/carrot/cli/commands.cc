@@ -167,12 +167,12 @@ void AddRunCommand(CLI::App& app) {
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     request.stack.rrt = o->rrt;
     request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
-    if (o->walker == "mujoco") request.stack.mujoco = ResolveWalkerParams(o->walker_options);
+    RequireMujocoForWalkerOptions("run", o->walker, o->walker_options);
+    request.stack.mujoco = ResolveWalkerParams(o->walker_options);
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;
     if (!o->frames.empty() && o->walker != "mujoco") Fail("run: --frames needs --walker mujoco");
-    RequireMujocoForWalkerOptions("run", o->walker, o->walker_options);
 
     const bool progress = !o->quiet;
     auto results = RunSuite(scenarios.value(), request, [&](const EpisodeResult& e, int done, int total) {

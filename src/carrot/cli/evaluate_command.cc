@@ -109,8 +109,8 @@ Status LoadRunFile(const fs::path& run_file, int total, MethodResult* result) {
 nlohmann::json RunSettings(const EvaluateOptions& o, const Evaluation& e) {
   nlohmann::json settings = {{"format", "carrot-evaluation-settings"},
                              {"walker", o.walker},
-                             {"model", o.walker == "mujoco" ? o.walker_options.model : ""},
-                             {"walker_config", o.walker == "mujoco" ? o.walker_options.config : ""},
+                             {"model", o.walker_options.model},  // empty unless --walker mujoco
+                             {"walker_config", o.walker_options.config},
                              {"trials", o.trials},
                              {"seed", o.seed},
                              {"max_steps", o.max_steps},
@@ -182,7 +182,7 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
                                    "--trace-dt", std::to_string(o.trace_dt)};
   if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
   if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
-  if (o.walker == "mujoco") AppendWalkerArguments(o.walker_options, &argv);
+  AppendWalkerArguments(o.walker_options, &argv);  // none unless --walker mujoco
 
   const fs::path partial = run_file.string() + ".tmp";
   int successes = 0, next_report = 1;
@@ -283,7 +283,7 @@ figures/*.png and *.svg, report.html.)");
     evaluation.command = command_line;
     evaluation.walker = o->walker;
     RequireMujocoForWalkerOptions("evaluate", o->walker, o->walker_options);
-    if (o->walker == "mujoco") ResolveWalkerParams(o->walker_options);  // a bad settings file fails here, once
+    ResolveWalkerParams(o->walker_options);  // a bad settings file fails here, once
     evaluation.trials = o->trials;
     evaluation.seed = o->seed;
     evaluation.reference = o->reference;
