@@ -69,7 +69,9 @@ add_library(carrot_learn STATIC
   carrot/learn/networks.cc
   carrot/learn/squashed_gaussian.cc
   carrot/learn/replay.cc
+  carrot/learn/max_pool.cc
   carrot/learn/sac.cc
+  carrot/learn/sac_fast.cc
   carrot/learn/ppo.cc
   carrot/learn/policy.cc)
 target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

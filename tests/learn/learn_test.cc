@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "carrot/data/collect.h"
+#include "carrot/learn/max_pool.h"
 #include "carrot/learn/networks.h"
 #include "carrot/learn/policy.h"
 #include "carrot/learn/ppo.h"
@@ -200,6 +201,107 @@ TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
   EXPECT_LT(cql_gap, sac_gap - 1.0) << "SAC gap " << sac_gap << ", CQL gap " << cql_gap;
 }
 
+TEST(FastUpdate, PoolingKernelGivesLibTorchsValuesAndGradients) {
+  // Rounded ReLU outputs: most windows hold ties, where LibTorch gives the whole gradient to the
+  // first maximum in row-major order.
+  torch::manual_seed(5);
+  const torch::Tensor x = torch::relu(torch::randn({3, 4, 8, 6})).round();
+  const torch::Tensor weights = torch::randn({3, 4, 4, 3});
+  const torch::Tensor a = x.clone().requires_grad_(), b = x.clone().requires_grad_();
+  const torch::Tensor pa = torch::max_pool2d(a, 2), pb = learn::MaxPool2x2(b);
+  EXPECT_TRUE(torch::equal(pa, pb));
+  (pa * weights).sum().backward();
+  (pb * weights).sum().backward();
+  EXPECT_TRUE(torch::equal(a.grad(), b.grad()));
+  EXPECT_GT((x.view({3, 4, 4, 2, 3, 2}) == pb.detach().view({3, 4, 4, 1, 3, 1})).sum().item<int64_t>(),
+            pb.numel() * 3 / 2);  // the check above did meet ties
+  EXPECT_THROW(learn::MaxPool2x2(torch::zeros({1, 1, 3, 4})), std::invalid_argument);
+}
+
+// A batch with random obstacle grids (ties in every pooling window of free space).
+learn::Batch RandomBatch(int64_t n, uint64_t seed) {
+  torch::manual_seed(seed);
+  learn::Batch b;
+  b.grid = (torch::rand({n, 1, learn::kGridSide, learn::kGridSide}) > 0.85).to(torch::kFloat);
+  b.next_grid = (torch::rand({n, 1, learn::kGridSide, learn::kGridSide}) > 0.85).to(torch::kFloat);
+  b.scalars = torch::randn({n, learn::kScalarInputs});
+  b.next_scalars = torch::randn({n, learn::kScalarInputs});
+  b.action = torch::rand({n, 2}) * 2 - 1;
+  b.reward = torch::randn({n, 1});
+  b.not_done = (torch::rand({n, 1}) > 0.1).to(torch::kFloat);
+  return b;
+}
+
+double MaxParameterDifference(const torch::nn::Module& a, const torch::nn::Module& b) {
+  const auto pa = a.parameters(), pb = b.parameters();
+  EXPECT_EQ(pa.size(), pb.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < pa.size() && i < pb.size(); ++i) {
+    worst = std::max(worst, (pa[i] - pb[i]).abs().max().item<double>());
+  }
+  return worst;
+}
+
+void ExpectFastUpdateEqualsReference(double cql_weight) {
+  learn::SacConfig config;
+  config.cql_weight = cql_weight;
+  config.update = "reference";
+  learn::SacAgent reference(config, 11);
+  config.update = "fast";
+  learn::FastSacAgent fast(config, 11);
+  EXPECT_EQ(MaxParameterDifference(*reference.actor(), *fast.actor()), 0.0);  // same initialisation
+  for (int step = 0; step < 3; ++step) {
+    const learn::Batch batch = RandomBatch(64, 100 + step);
+    const learn::SacLosses r = reference.Update(batch), f = fast.Update(batch);
+    const double tolerance = 1e-4 * (1.0 + std::abs(r.critic));
+    EXPECT_NEAR(r.critic, f.critic, tolerance) << "update " << step;
+    EXPECT_NEAR(r.actor, f.actor, 1e-4 * (1.0 + std::abs(r.actor))) << "update " << step;
+    EXPECT_NEAR(r.alpha_loss, f.alpha_loss, 1e-5);
+    EXPECT_NEAR(r.alpha, f.alpha, 1e-7);
+    EXPECT_NEAR(r.q_mean, f.q_mean, 1e-4);
+    EXPECT_NEAR(r.log_prob, f.log_prob, 1e-4);
+    EXPECT_NEAR(r.conservative, f.conservative, 1e-4);
+  }
+  EXPECT_GT(std::abs(reference.alpha() - config.initial_alpha), 1e-6);  // the updates did move alpha
+  EXPECT_LT(MaxParameterDifference(*reference.actor(), *fast.actor()), 1e-5);
+  EXPECT_LT(MaxParameterDifference(*reference.q1(), *fast.q1()), 1e-5);
+}
+
+TEST(FastUpdate, EqualsTheReferenceUpdateWithSeparateEncoders) { ExpectFastUpdateEqualsReference(0.0); }
+
+TEST(FastUpdate, EqualsTheReferenceCqlUpdateWithSeparateEncoders) { ExpectFastUpdateEqualsReference(5.0); }
+
+TEST(FastUpdate, TheSharedEncoderIsOneEncoderTrainedByTheCriticsOnly) {
+  learn::SacConfig config;
+  config.shared_encoder = true;
+  auto made = learn::MakeSacLearner(config, 3);
+  ASSERT_TRUE(made.ok());
+  learn::SacLearner& agent = *made.value();
+  // The actor's encoder is the critics' encoder: the same tensors.
+  EXPECT_EQ(agent.actor()->encoder()->parameters()[0].data_ptr(), agent.q1()->encoder()->parameters()[0].data_ptr());
+  const torch::Tensor encoder_before = agent.q1()->encoder()->parameters()[0].detach().clone();
+  const torch::Tensor head_before = agent.actor()->head()->parameters()[0].detach().clone();
+  for (int step = 0; step < 2; ++step) agent.Update(RandomBatch(32, 7 + step));
+  EXPECT_FALSE(torch::equal(encoder_before, agent.q1()->encoder()->parameters()[0]));
+  EXPECT_FALSE(torch::equal(head_before, agent.actor()->head()->parameters()[0]));
+  // The policy file holds the shared encoder and loads as any policy.
+  const fs::path file = TempFolder("shared") / "policy.pt";
+  ASSERT_TRUE(learn::WritePolicyFile(file, agent, "{}").ok());
+  auto policy = learn::Policy::Load(file);
+  ASSERT_TRUE(policy.ok()) << policy.status().message();
+  Observation observation;
+  observation.grid = OccupancyGrid();
+  observation.scalars = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1};
+  const SubgoalAction from_file = policy.value()->Act(observation, false);
+  const auto a = agent.Act(learn::GridTensor(observation.grid), learn::ScalarTensor(observation.scalars), true);
+  const SubgoalAction from_agent = learn::ActionFromNormalised(a[0], a[1]);
+  EXPECT_NEAR(from_file.distance, from_agent.distance, 1e-6);
+  EXPECT_NEAR(from_file.direction, from_agent.direction, 1e-6);
+  // The reference update has no shared encoder.
+  config.update = "reference";
+  EXPECT_FALSE(learn::MakeSacLearner(config, 3).ok());
+}
+
 TEST(Ppo, GaeMatchesAHandComputedSequence) {
   // Episode 1: three steps, the last a time-out bootstrapping from V = 2; episode 2: one
   // terminal step. gamma 0.9, lambda 0.5.
@@ -298,15 +400,23 @@ std::pair<fs::path, fs::path> TrainStraightAndResumed(const std::string& name,
   return {straight, stopped};
 }
 
-TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
-  const fs::path straight = TempFolder("straight"), stopped = TempFolder("stopped");
-  ASSERT_TRUE(train::Train(TinyRun(straight, Files().suite, Files().demos, 4)).ok());
+// Each update path: the reference, the fast one, the fast one with a shared encoder.
+void ExpectResumeIsBitIdentical(const std::string& update, bool shared_encoder) {
+  const std::string name = update + (shared_encoder ? "-shared" : "");
+  auto run = [&](const fs::path& out) {
+    train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 4);
+    o.sac.update = update;
+    o.sac.shared_encoder = shared_encoder;
+    return o;
+  };
+  const fs::path straight = TempFolder(name + "-straight"), stopped = TempFolder(name + "-stopped");
+  ASSERT_TRUE(train::Train(run(straight)).ok());
 
-  train::TrainOptions first = TinyRun(stopped, Files().suite, Files().demos, 4);
+  train::TrainOptions first = run(stopped);
   first.stop_after = 2;
   ASSERT_TRUE(train::Train(first).ok());
   EXPECT_EQ(Lines(stopped / "episodes.jsonl").size(), 2u);
-  train::TrainOptions resumed = TinyRun(stopped, Files().suite, Files().demos, 4);
+  train::TrainOptions resumed = run(stopped);
   resumed.resume = true;
   const Status status = train::Train(resumed);
   ASSERT_TRUE(status.ok()) << status.message();
@@ -324,6 +434,12 @@ TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
     EXPECT_EQ(ja["reward"], jb["reward"]);
     EXPECT_EQ(ja["updates"], jb["updates"]);
   }
+}
+
+TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
+  ExpectResumeIsBitIdentical("reference", false);
+  ExpectResumeIsBitIdentical("fast", false);
+  ExpectResumeIsBitIdentical("fast", true);
 }
 
 TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {

@@ -33,6 +33,12 @@ struct SacConfig {
   double cql_weight = 0.0;        // ours: 5 for --algo cql (a common choice for continuous control)
   int cql_samples = 10;           // per proposal (ours, as in the CQL paper)
   double cql_temperature = 1.0;
+  // How an update is computed (docs/training.md, "Update speed"): "fast" (FastSacAgent) or
+  // "reference" (SacAgent, the update as first written). Both optimise the same losses.
+  std::string update = "fast";
+  // Both critics on one grid encoder, the actor's head on its detached features (SAC-AE, DrQ)
+  // instead of one encoder per network. Only with the fast update.
+  bool shared_encoder = false;
   NetworkConfig network;
 
   std::string ToJson() const;

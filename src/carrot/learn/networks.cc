@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "carrot/learn/max_pool.h"
+
 namespace carrot::learn {
 
 std::string NetworkConfig::ToJson() const {
@@ -16,7 +18,7 @@ std::string NetworkConfig::ToJson() const {
   return json.dump();
 }
 
-EncoderImpl::EncoderImpl(const NetworkConfig& c) {
+EncoderImpl::EncoderImpl(const NetworkConfig& c, PoolKernel pool) : pool_(pool) {
   auto conv = [](int in, int out, int stride) {
     return torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).padding(1).stride(stride));
   };
@@ -28,10 +30,14 @@ EncoderImpl::EncoderImpl(const NetworkConfig& c) {
   fc2_ = register_module("fc2", torch::nn::Linear(c.encoder_hidden, c.features));
 }
 
+torch::Tensor EncoderImpl::Pool(const torch::Tensor& x) const {
+  return pool_ == PoolKernel::kCarrot ? MaxPool2x2(x) : torch::max_pool2d(x, 2);
+}
+
 torch::Tensor EncoderImpl::forward(const torch::Tensor& grid) {
-  torch::Tensor x = torch::relu(torch::max_pool2d(conv1_(grid), 2));
-  x = torch::relu(torch::max_pool2d(conv2_(x), 2));
-  x = torch::relu(torch::max_pool2d(conv3_(x), 2));
+  torch::Tensor x = torch::relu(Pool(conv1_(grid)));
+  x = torch::relu(Pool(conv2_(x)));
+  x = torch::relu(Pool(conv3_(x)));
   x = torch::relu(fc1_(x.flatten(1)));
   return torch::relu(fc2_(x));
 }
@@ -50,21 +56,29 @@ torch::Tensor HeadImpl::forward(torch::Tensor x) {
   return fc4_(x);
 }
 
-ActorImpl::ActorImpl(const NetworkConfig& config) : config_(config) {
-  encoder_ = register_module("encoder", Encoder(config));
+ActorImpl::ActorImpl(const NetworkConfig& config, PoolKernel pool) : ActorImpl(config, Encoder(config, pool)) {}
+
+ActorImpl::ActorImpl(const NetworkConfig& config, Encoder shared_encoder) : config_(config) {
+  encoder_ = register_module("encoder", std::move(shared_encoder));
   head_ = register_module("head", Head(config.features + kScalarInputs, config, 2 * kActionDims));
 }
 
 GaussianOutput ActorImpl::forward(const torch::Tensor& grid, const torch::Tensor& scalars) {
-  const torch::Tensor out = head_(torch::cat({encoder_(grid), scalars}, 1));
+  return FromFeatures(encoder_(grid), scalars);
+}
+
+GaussianOutput ActorImpl::FromFeatures(const torch::Tensor& features, const torch::Tensor& scalars) {
+  const torch::Tensor out = head_(torch::cat({features, scalars}, 1));
   GaussianOutput g;
   g.mean = out.slice(1, 0, kActionDims);
   g.log_std = out.slice(1, kActionDims, 2 * kActionDims).clamp(config_.log_std_min, config_.log_std_max);
   return g;
 }
 
-CriticImpl::CriticImpl(const NetworkConfig& config) {
-  encoder_ = register_module("encoder", Encoder(config));
+CriticImpl::CriticImpl(const NetworkConfig& config, PoolKernel pool) : CriticImpl(config, Encoder(config, pool)) {}
+
+CriticImpl::CriticImpl(const NetworkConfig& config, Encoder shared_encoder) {
+  encoder_ = register_module("encoder", std::move(shared_encoder));
   head_ = register_module("head", Head(config.features + kScalarInputs + kActionDims, config, 1));
 }
 
@@ -76,19 +90,41 @@ torch::Tensor CriticImpl::Features(const torch::Tensor& grid, const torch::Tenso
   return torch::cat({encoder_(grid), scalars}, 1);
 }
 
+torch::Tensor CriticImpl::Value(const torch::Tensor& features, const torch::Tensor& action) {
+  return head_(torch::cat({features, action}, 1));
+}
+
 torch::Tensor CriticImpl::Values(const torch::Tensor& features, const torch::Tensor& actions) {
   const int64_t batch = actions.size(0), count = actions.size(1);
   const torch::Tensor repeated = features.unsqueeze(1).expand({batch, count, features.size(1)});
   return head_(torch::cat({repeated, actions}, 2).reshape({batch * count, -1})).reshape({batch, count});
 }
 
-ValueNetImpl::ValueNetImpl(const NetworkConfig& config) {
-  encoder_ = register_module("encoder", Encoder(config));
+ValueNetImpl::ValueNetImpl(const NetworkConfig& config, PoolKernel pool) {
+  encoder_ = register_module("encoder", Encoder(config, pool));
   head_ = register_module("head", Head(config.features + kScalarInputs, config, 1));
 }
 
 torch::Tensor ValueNetImpl::forward(const torch::Tensor& grid, const torch::Tensor& scalars) {
   return head_(torch::cat({encoder_(grid), scalars}, 1));
+}
+
+FlatParameters::FlatParameters(const std::vector<torch::Tensor>& parameters) {
+  int64_t total = 0;
+  for (const auto& p : parameters) total += p.numel();
+  values_ = torch::empty({total});
+  gradients_ = torch::zeros({total});
+  torch::NoGradGuard no_grad;
+  int64_t offset = 0;
+  for (torch::Tensor p : parameters) {
+    const int64_t n = p.numel();
+    torch::Tensor value = values_.narrow(0, offset, n).view(p.sizes());
+    value.copy_(p);
+    p.set_data(value);
+    p.mutable_grad() = gradients_.narrow(0, offset, n).view(p.sizes());
+    offset += n;
+  }
+  values_.mutable_grad() = gradients_;
 }
 
 void SoftUpdate(torch::nn::Module& target, const torch::nn::Module& source, double tau) {

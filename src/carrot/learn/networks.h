@@ -25,13 +25,20 @@ inline constexpr int kGridSide = 64;
 inline constexpr int kScalarInputs = 11;
 inline constexpr int kActionDims = 2;
 
+// Which 2x2 max-pooling the encoder runs. Both give the same values and gradients (tested);
+// kCarrot (max_pool.h) is several times faster. kTorch is kept for the reference SAC update.
+enum class PoolKernel { kCarrot, kTorch };
+
 class EncoderImpl : public torch::nn::Module {
  public:
-  explicit EncoderImpl(const NetworkConfig& config);
+  explicit EncoderImpl(const NetworkConfig& config, PoolKernel pool = PoolKernel::kCarrot);
   // grid: [B, 1, 64, 64] float 0/1 -> [B, features]
   torch::Tensor forward(const torch::Tensor& grid);
 
  private:
+  torch::Tensor Pool(const torch::Tensor& x) const;
+
+  PoolKernel pool_;
   torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr}, conv3_{nullptr};
   torch::nn::Linear fc1_{nullptr}, fc2_{nullptr};
 };
@@ -55,8 +62,15 @@ struct GaussianOutput {
 
 class ActorImpl : public torch::nn::Module {
  public:
-  explicit ActorImpl(const NetworkConfig& config);
+  explicit ActorImpl(const NetworkConfig& config, PoolKernel pool = PoolKernel::kCarrot);
+  // With the encoder of another network (the shared-encoder SAC: the critics' encoder). It is
+  // saved under "encoder" as usual, so the policy file does not change.
+  ActorImpl(const NetworkConfig& config, Encoder shared_encoder);
   GaussianOutput forward(const torch::Tensor& grid, const torch::Tensor& scalars);
+  // The head alone, on encoder features [B, features].
+  GaussianOutput FromFeatures(const torch::Tensor& features, const torch::Tensor& scalars);
+  Encoder& encoder() { return encoder_; }
+  Head& head() { return head_; }
 
  private:
   NetworkConfig config_;
@@ -67,13 +81,18 @@ TORCH_MODULE(Actor);
 
 class CriticImpl : public torch::nn::Module {
  public:
-  explicit CriticImpl(const NetworkConfig& config);
+  explicit CriticImpl(const NetworkConfig& config, PoolKernel pool = PoolKernel::kCarrot);
+  // On another critic's encoder (the shared-encoder SAC's second critic).
+  CriticImpl(const NetworkConfig& config, Encoder shared_encoder);
   // action: normalised to [-1, 1]^2 -> Q [B, 1]
   torch::Tensor forward(const torch::Tensor& grid, const torch::Tensor& scalars, const torch::Tensor& action);
   // The state part once, then Q for many actions per state (CQL): features [B, F], actions
   // [B, M, 2] -> Q [B, M].
   torch::Tensor Features(const torch::Tensor& grid, const torch::Tensor& scalars);
   torch::Tensor Values(const torch::Tensor& features, const torch::Tensor& actions);
+  // Q [B, 1] of one action per state from Features(...) [B, F].
+  torch::Tensor Value(const torch::Tensor& features, const torch::Tensor& action);
+  Encoder& encoder() { return encoder_; }
 
  private:
   Encoder encoder_{nullptr};
@@ -84,7 +103,7 @@ TORCH_MODULE(Critic);
 // State value V(s) for PPO: the critic's structure without the action input.
 class ValueNetImpl : public torch::nn::Module {
  public:
-  explicit ValueNetImpl(const NetworkConfig& config);
+  explicit ValueNetImpl(const NetworkConfig& config, PoolKernel pool = PoolKernel::kCarrot);
   torch::Tensor forward(const torch::Tensor& grid, const torch::Tensor& scalars);  // [B, 1]
 
  private:
@@ -92,6 +111,23 @@ class ValueNetImpl : public torch::nn::Module {
   Head head_{nullptr};
 };
 TORCH_MODULE(ValueNet);
+
+// One flat buffer for the parameters of several modules, and one for their gradients: every
+// parameter becomes a view into them, so an optimiser or a Polyak average is a few tensor ops,
+// not a few per parameter. Gradients accumulate in place into the flat gradient (LibTorch's
+// AccumulateGrad adds into a defined .grad outside grad mode).
+class FlatParameters {
+ public:
+  FlatParameters() = default;
+  explicit FlatParameters(const std::vector<torch::Tensor>& parameters);
+  // The optimiser's handle: the flat values, with the flat gradient as its .grad.
+  torch::Tensor& values() { return values_; }
+  const torch::Tensor& values() const { return values_; }
+  void ZeroGrad() { gradients_.zero_(); }
+
+ private:
+  torch::Tensor values_, gradients_;
+};
 
 // Copies parameters: target = tau * source + (1 - tau) * target (tau = 1: hard copy).
 void SoftUpdate(torch::nn::Module& target, const torch::nn::Module& source, double tau);

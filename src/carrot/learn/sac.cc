@@ -18,6 +18,10 @@ std::string SacConfig::ToJson() const {
   json["tau"] = tau;
   json["target_entropy"] = target_entropy;
   json["initial_alpha"] = initial_alpha;
+  // Only where they differ from the reference update, so that earlier checkpoints still resume
+  // under --update reference.
+  if (update != "reference") json["update"] = update;
+  if (shared_encoder) json["shared_encoder"] = true;
   if (cql_weight > 0.0) {  // only then, so that SAC checkpoints of earlier versions still resume
     json["cql_weight"] = cql_weight;
     json["cql_samples"] = cql_samples;
@@ -30,11 +34,11 @@ std::string SacConfig::ToJson() const {
 SacAgent::SacAgent(const SacConfig& config, uint64_t seed)
     : config_(config), generator_(at::detail::createCPUGenerator(seed)) {
   torch::manual_seed(seed);  // parameter initialisation
-  actor_ = Actor(config.network);
-  q1_ = Critic(config.network);
-  q2_ = Critic(config.network);
-  q1_target_ = Critic(config.network);
-  q2_target_ = Critic(config.network);
+  actor_ = Actor(config.network, PoolKernel::kTorch);
+  q1_ = Critic(config.network, PoolKernel::kTorch);
+  q2_ = Critic(config.network, PoolKernel::kTorch);
+  q1_target_ = Critic(config.network, PoolKernel::kTorch);
+  q2_target_ = Critic(config.network, PoolKernel::kTorch);
   SoftUpdate(*q1_target_, *q1_, 1.0);
   SoftUpdate(*q2_target_, *q2_, 1.0);
   log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::requires_grad());
@@ -46,14 +50,28 @@ SacAgent::SacAgent(const SacConfig& config, uint64_t seed)
                                                           torch::optim::AdamOptions(config.alpha_lr));
 }
 
+StatusOr<std::unique_ptr<SacLearner>> MakeSacLearner(const SacConfig& config, uint64_t seed) {
+  if (config.update == "reference") {
+    if (config.shared_encoder) return Status::Error("train: the reference update has separate encoders (use --encoder separate)");
+    return std::unique_ptr<SacLearner>(std::make_unique<SacAgent>(config, seed));
+  }
+  if (config.update == "fast") return std::unique_ptr<SacLearner>(std::make_unique<FastSacAgent>(config, seed));
+  return Status::Error("train: --update '" + config.update + "' is unknown (expected fast or reference)");
+}
+
 double SacAgent::alpha() const { return std::exp(log_alpha_.item<double>()); }
 
-std::array<float, 2> SacAgent::Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) {
+std::array<float, 2> ActWith(Actor& actor, const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic,
+                             at::Generator& generator) {
   c10::InferenceMode inference;
-  const GaussianOutput g = actor_->forward(grid, scalars);
-  const torch::Tensor a = deterministic ? torch::tanh(g.mean) : SampleSquashed(g.mean, g.log_std, generator_).action;
+  const GaussianOutput g = actor->forward(grid, scalars);
+  const torch::Tensor a = deterministic ? torch::tanh(g.mean) : SampleSquashed(g.mean, g.log_std, generator).action;
   const float* p = a.data_ptr<float>();
   return {p[0], p[1]};
+}
+
+std::array<float, 2> SacAgent::Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) {
+  return ActWith(actor_, grid, scalars, deterministic, generator_);
 }
 
 SacLosses SacAgent::Update(const Batch& b) {
@@ -70,7 +88,8 @@ SacLosses SacAgent::Update(const Batch& b) {
   }
   torch::Tensor critic_loss;
   if (config_.cql_weight > 0.0) {
-    critic_loss = ConservativeCriticLoss(b, target, &losses);
+    critic_loss = ConservativeCriticLoss(actor_, {&q1_, &q2_}, {q1_->Features(b.grid, b.scalars), q2_->Features(b.grid, b.scalars)},
+                                         b, target, config_, generator_, &losses);
   } else {
     const torch::Tensor q1 = q1_->forward(b.grid, b.scalars, b.action);
     const torch::Tensor q2 = q2_->forward(b.grid, b.scalars, b.action);
@@ -110,19 +129,22 @@ torch::Tensor ConservativeGap(const torch::Tensor& proposal_q, const torch::Tens
   return (temperature * torch::logsumexp(proposal_q / temperature, 1, /*keepdim=*/true) - data_q).mean();
 }
 
-torch::Tensor SacAgent::ConservativeCriticLoss(const Batch& b, const torch::Tensor& target, SacLosses* losses) {
-  const int64_t batch = b.action.size(0), n = config_.cql_samples;
+torch::Tensor ConservativeCriticLoss(Actor& actor, const std::array<Critic*, 2>& critics,
+                                     const std::array<torch::Tensor, 2>& features, const Batch& b,
+                                     const torch::Tensor& target, const SacConfig& config, at::Generator& generator,
+                                     SacLosses* losses) {
+  const int64_t batch = b.action.size(0), n = config.cql_samples;
   torch::Tensor proposals, log_density;
   {
     torch::NoGradGuard no_grad;
     // Uniform on [-1, 1]^2 has density 1/4; the policy proposals carry their own log-probability.
-    const torch::Tensor uniform = torch::rand({batch, n, kActionDims}, generator_) * 2.0 - 1.0;
+    const torch::Tensor uniform = torch::rand({batch, n, kActionDims}, generator) * 2.0 - 1.0;
     const torch::Tensor uniform_log = torch::full({batch, n}, -std::log(4.0));
     auto policy_samples = [&](const torch::Tensor& grid, const torch::Tensor& scalars) {
-      const GaussianOutput g = actor_->forward(grid, scalars);
+      const GaussianOutput g = actor->forward(grid, scalars);
       const torch::Tensor mean = g.mean.unsqueeze(1).expand({batch, n, kActionDims}).reshape({batch * n, kActionDims});
       const torch::Tensor log_std = g.log_std.unsqueeze(1).expand({batch, n, kActionDims}).reshape({batch * n, kActionDims});
-      const SquashedSample s = SampleSquashed(mean, log_std, generator_);
+      const SquashedSample s = SampleSquashed(mean, log_std, generator);
       return std::make_pair(s.action.reshape({batch, n, kActionDims}), s.log_prob.reshape({batch, n}));
     };
     const auto [now, now_log] = policy_samples(b.grid, b.scalars);
@@ -132,68 +154,82 @@ torch::Tensor SacAgent::ConservativeCriticLoss(const Batch& b, const torch::Tens
   }
   torch::Tensor loss = torch::zeros({});
   double gaps = 0.0, q_mean = 0.0;
-  for (Critic* critic : {&q1_, &q2_}) {
-    const torch::Tensor features = (*critic)->Features(b.grid, b.scalars);
-    const torch::Tensor data_q = (*critic)->Values(features, b.action.unsqueeze(1));
-    const torch::Tensor proposal_q = (*critic)->Values(features, proposals) - log_density;
-    const torch::Tensor gap = ConservativeGap(proposal_q, data_q, config_.cql_temperature);
-    loss = loss + torch::mse_loss(data_q, target) + config_.cql_weight * gap;
+  for (int i = 0; i < 2; ++i) {
+    Critic& critic = *critics[i];
+    const torch::Tensor data_q = critic->Values(features[i], b.action.unsqueeze(1));
+    const torch::Tensor proposal_q = critic->Values(features[i], proposals) - log_density;
+    const torch::Tensor gap = ConservativeGap(proposal_q, data_q, config.cql_temperature);
+    loss = loss + torch::mse_loss(data_q, target) + config.cql_weight * gap;
     gaps += gap.item<double>() / 2.0;
-    if (critic == &q1_) q_mean = data_q.mean().item<double>();
+    if (i == 0) q_mean = data_q.mean().item<double>();
   }
   losses->conservative = gaps;
   losses->q_mean = q_mean;
   return loss;
 }
 
-std::vector<std::pair<const char*, torch::nn::Module*>> SacAgent::Modules() {
+NamedModules SacAgent::Modules() {
   return {{"actor", actor_.get()}, {"q1", q1_.get()}, {"q2", q2_.get()},
           {"q1_target", q1_target_.get()}, {"q2_target", q2_target_.get()}};
 }
 
-std::vector<std::pair<const char*, torch::optim::Optimizer*>> SacAgent::Optimizers() {
+NamedOptimizers SacAgent::Optimizers() {
   return {{"actor_optimizer", actor_optimizer_.get()}, {"critic_optimizer", critic_optimizer_.get()},
           {"alpha_optimizer", alpha_optimizer_.get()}};
 }
 
 void SacAgent::Save(torch::serialize::OutputArchive& archive) {
-  for (const auto& [name, module] : Modules()) {
+  SaveLearner(archive, Modules(), Optimizers(), log_alpha_, generator_);
+}
+
+void SacAgent::Load(torch::serialize::InputArchive& archive) {
+  LoadModules(archive, Modules());
+  LoadOptimizers(archive, Optimizers(), log_alpha_, generator_);
+}
+
+void SaveLearner(torch::serialize::OutputArchive& archive, const NamedModules& modules,
+                 const NamedOptimizers& optimizers, const torch::Tensor& log_alpha, const at::Generator& generator) {
+  for (const auto& [name, module] : modules) {
     torch::serialize::OutputArchive sub;
     module->save(sub);
     archive.write(name, sub);
   }
-  for (const auto& [name, optimizer] : Optimizers()) {
+  for (const auto& [name, optimizer] : optimizers) {
     torch::serialize::OutputArchive sub;
     optimizer->save(sub);
     archive.write(name, sub);
   }
-  archive.write("log_alpha", log_alpha_.detach().clone());
-  archive.write("generator_state", generator_.get_state());
+  archive.write("log_alpha", log_alpha.detach().clone());
+  archive.write("generator_state", generator.get_state());
 }
 
-void SacAgent::Load(torch::serialize::InputArchive& archive) {
-  for (const auto& [name, module] : Modules()) {
+void LoadModules(torch::serialize::InputArchive& archive, const NamedModules& modules) {
+  for (const auto& [name, module] : modules) {
     torch::serialize::InputArchive sub;
     archive.read(name, sub);
     module->load(sub);
   }
-  for (const auto& [name, optimizer] : Optimizers()) {
+}
+
+void LoadOptimizers(torch::serialize::InputArchive& archive, const NamedOptimizers& optimizers,
+                    torch::Tensor& log_alpha, at::Generator& generator) {
+  for (const auto& [name, optimizer] : optimizers) {
     torch::serialize::InputArchive sub;
     archive.read(name, sub);
     optimizer->load(sub);
   }
-  torch::Tensor log_alpha;
-  archive.read("log_alpha", log_alpha);
+  torch::Tensor saved_log_alpha;
+  archive.read("log_alpha", saved_log_alpha);
   {
     torch::NoGradGuard no_grad;
-    log_alpha_.copy_(log_alpha);
+    log_alpha.copy_(saved_log_alpha);
   }
   torch::Tensor state;
   archive.read("generator_state", state);
-  generator_.set_state(state);
+  generator.set_state(state);
 }
 
-Status WritePolicyFile(const std::filesystem::path& path, SacAgent& agent, const std::string& metadata_json) {
+Status WritePolicyFile(const std::filesystem::path& path, SacLearner& agent, const std::string& metadata_json) {
   return WritePolicyFile(path, agent.actor(), agent.config().network, metadata_json);
 }
 

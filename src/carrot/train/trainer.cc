@@ -36,7 +36,7 @@ struct RunState : RunCounters {
   double update_credit = 0.0;
 };
 
-Status SaveCheckpoint(const fs::path& path, const std::string& config, const RunState& state, learn::SacAgent& agent,
+Status SaveCheckpoint(const fs::path& path, const std::string& config, const RunState& state, learn::SacLearner& agent,
                       const learn::ReplayBuffer& buffer, const DeterministicRng& rng) {
   return SaveRunCheckpoint(path, kCheckpoint, config, state, rng, [&](torch::serialize::OutputArchive& archive) {
     archive.write("update_credit", c10::IValue(state.update_credit));
@@ -69,7 +69,7 @@ Status SaveCheckpoint(const fs::path& path, const std::string& config, const Run
   });
 }
 
-Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState* state, learn::SacAgent& agent,
+Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState* state, learn::SacLearner& agent,
                       learn::ReplayBuffer* buffer, DeterministicRng* rng) {
   const std::string name = path.string();
   return LoadRunCheckpoint(path, kCheckpoint, config, state, rng, [&](torch::serialize::InputArchive& archive) {
@@ -179,7 +179,9 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
 
   learn::SetTorchThreads(options.threads);
   const std::string config = options.ToJson();
-  learn::SacAgent agent(options.sac, options.seed);
+  auto learner = learn::MakeSacLearner(options.sac, options.seed);
+  if (!learner.ok()) return learner.status();
+  learn::SacLearner& agent = *learner.value();
   learn::ReplayBuffer buffer(options.replay_capacity);
   DeterministicRng rng(MixSeed(options.seed, 0x5ac));
   RunState state;
