@@ -105,6 +105,8 @@ target_link_libraries(carrot_data PUBLIC carrot_planners carrot_dataset)
 
 add_library(carrot_train STATIC
   carrot/train/trainer.cc
+  carrot/train/async_learner.cc
+  carrot/train/train_bench.cc
   carrot/train/run_common.cc
   carrot/train/ppo_trainer.cc)
 target_link_libraries(carrot_train PUBLIC carrot_learn carrot_planners PRIVATE nlohmann_json::nlohmann_json)

@@ -442,6 +442,37 @@ TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
   ExpectResumeIsBitIdentical("fast", true);
 }
 
+TEST(Training, AsynchronousLearnerKeepsThePolicyLagWithinItsBoundAndResumes) {
+  for (int max_lag : {0, 3}) {
+    const fs::path out = TempFolder("async-" + std::to_string(max_lag));
+    train::TrainOptions options = TinyRun(out, Files().suite, Files().demos, 4);
+    options.asynchronous = true;
+    options.max_policy_lag = max_lag;
+    options.sac.shared_encoder = true;
+    options.stop_after = 2;
+    ASSERT_TRUE(train::Train(options).ok());
+    options.stop_after = 0;
+    options.resume = true;
+    const Status status = train::Train(options);
+    ASSERT_TRUE(status.ok()) << status.message();
+    const auto lines = Lines(out / "episodes.jsonl");
+    ASSERT_EQ(lines.size(), 4u);
+    int64_t worst = 0;
+    for (const std::string& text : lines) worst = std::max(worst, nlohmann::json::parse(text)["max_policy_lag"].get<int64_t>());
+    EXPECT_LE(worst, max_lag + 1) << "documented bound: max_policy_lag + 1";
+    const auto last = nlohmann::json::parse(lines.back());
+    EXPECT_EQ(last["episode"], 3);
+    // Every earned update ran: half an update per env step once a batch is available.
+    EXPECT_GT(last["updates"].get<int64_t>(), 0);
+    EXPECT_LE(last["updates"].get<int64_t>(), last["env_steps"].get<int64_t>() / 2 + 1);
+    EXPECT_TRUE(learn::Policy::Load(out / "policy.pt").ok());
+  }
+  train::TrainOptions ppo = TinyRun(TempFolder("async-ppo"), Files().suite, Files().demos, 1);
+  ppo.algo = "ppo";
+  ppo.asynchronous = true;
+  EXPECT_FALSE(train::Train(ppo).ok());
+}
+
 TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
   auto options = [&](const fs::path& out) {
     train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 4);

@@ -12,6 +12,7 @@
 #include "carrot/body/mujoco_walker.h"
 #include "carrot/core/atomic_file.h"
 #include "carrot/eval/benchmarks.h"
+#include "carrot/train/train_bench.h"
 #include "carrot/eval/metrics.h"
 #include "carrot/eval/run_json.h"
 #include "carrot/eval/runner.h"
@@ -213,7 +214,23 @@ void AddBenchCommand(CLI::App& app) {
   command->add_flag("--quick", *quick, "fewer scenarios and samples (for smoke tests)");
   auto policy = std::make_shared<std::string>(learn::kDefaultPolicyPath);
   command->add_option("--policy", *policy, "policy file whose inference is timed (default: the committed SAC+demo policy)");
+  auto train_only = std::make_shared<bool>(false);
+  command->add_flag("--train", *train_only,
+                    "time SAC training instead: the reference and fast update paths side by side (updates/s, and "
+                    "env steps/s of the training loop)");
   command->callback([=]() {
+    if (*train_only) {
+      train::TrainBenchOptions options;
+      if (*quick) {
+        options.updates = 20;
+        options.batches = 4;
+        options.episodes = 1;
+        options.max_steps = 120;
+      }
+      const train::TrainBenchReport report = train::RunTrainBenchmark(options);
+      std::cout << (*json ? train::TrainBenchJson(report) + "\n" : train::TrainBenchText(report));
+      return;
+    }
     BenchOptions options;
     options.policy_path = *policy;
     if (*quick) {

@@ -1,11 +1,13 @@
 #include "carrot/train/trainer.h"
 
 #include "carrot/train/run_common.h"
+#include "carrot/train/async_learner.h"
 
 #include <torch/torch.h>
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -172,6 +174,9 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     if (demos->size() == 0) return Status::Error(options.demos.string() + ": no transitions");
   }
 
+  if (options.asynchronous && (offline || options.algo == "ppo")) {
+    return Status::Error("train: --async is for the online SAC trainers (sac-demo, sac)");
+  }
   if (Status prepared = PrepareRunFolder(options); !prepared.ok()) return prepared;
   if (options.algo == "ppo") return TrainPpo(options, scenarios.value(), progress);
   const fs::path checkpoint = options.out / "checkpoint.pt";
@@ -219,11 +224,25 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     return learn::WritePolicyFile(options.out / "policy.pt", agent, meta.dump());
   };
 
+  // With --async the learner thread draws batches from its own generator (seeded by the episode
+  // it starts at) and takes `shared` for what the env thread also touches.
+  std::mutex* shared = nullptr;
+  double last_alpha = agent.alpha();
+  DeterministicRng learner_rng(MixSeed(options.seed, 0x1ea4e400000ULL + static_cast<uint64_t>(state.episode)));
+  DeterministicRng& batch_rng = options.asynchronous ? learner_rng : rng;
+  auto guard = [&]() { return shared ? std::unique_lock<std::mutex>(*shared) : std::unique_lock<std::mutex>(); };
+
   // One gradient step on a batch with demonstration share rho, logged every log_every_updates.
   auto update = [&](double rho) {
-    const learn::Batch batch = learn::SampleBatch(buffer, demos.get(), rho, options.batch, *scenarios, rng);
+    learn::Batch batch;
+    {
+      const auto lock = guard();
+      batch = learn::SampleBatch(buffer, demos.get(), rho, options.batch, *scenarios, batch_rng);
+    }
     const learn::SacLosses l = agent.Update(batch);
+    const auto lock = guard();
     ++state.updates;
+    last_alpha = l.alpha;
     sum.critic += l.critic;
     sum.actor += l.actor;
     sum.alpha_loss += l.alpha_loss;
@@ -249,6 +268,18 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     summed = 0;
   };
 
+  std::unique_ptr<AsyncLearner> async;
+  if (options.asynchronous) {
+    async = std::make_unique<AsyncLearner>(agent, options.max_policy_lag,
+                                           MixSeed(options.seed, 0xac7000000ULL + static_cast<uint64_t>(state.episode)),
+                                           update);
+    shared = &async->mutex();
+  }
+  auto act = [&](const Observation& observation, bool deterministic) {
+    const torch::Tensor grid = learn::GridTensor(observation.grid), scalars = learn::ScalarTensor(observation.scalars);
+    return async ? async->Act(grid, scalars, deterministic) : agent.Act(grid, scalars, deterministic);
+  };
+
   while (state.episode < options.episodes) {
     const int index = rng.UniformInt(0, static_cast<int>(scenarios->size()) - 1);
     const uint64_t episode_seed = MixSeed(options.seed, static_cast<uint64_t>(state.episode));
@@ -259,7 +290,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     env.Reset((*scenarios)[index], episode_seed);
     while (offline && !env.done()) {  // evaluation only: nothing is stored or learned
       const Observation& observation = env.observation();
-      const auto a = agent.Act(learn::GridTensor(observation.grid), learn::ScalarTensor(observation.scalars), true);
+      const auto a = act(observation, true);
       env.Step(learn::ActionFromNormalised(a[0], a[1]));
       ++state.env_steps;
     }
@@ -269,7 +300,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
       if (state.env_steps < options.random_steps) {
         a = {static_cast<float>(rng.Uniform(-1.0, 1.0)), static_cast<float>(rng.Uniform(-1.0, 1.0))};
       } else {
-        a = agent.Act(learn::GridTensor(observation.grid), learn::ScalarTensor(observation.scalars), false);
+        a = act(observation, false);
       }
       learn::OnlineTransition t;
       t.scenario = index;
@@ -279,16 +310,28 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
       t.action = a;
       t.reward = static_cast<float>(result.reward.total);
       t.terminal = result.terminated ? 1 : 0;
-      buffer.Add(t);
-      ++state.env_steps;
+      int available = 0;
+      {
+        const auto lock = guard();
+        buffer.Add(t);
+        ++state.env_steps;
+        available = buffer.size() + (demos ? demos->size() : 0);
+      }
 
       state.update_credit += options.updates_per_step;
-      const int available = buffer.size() + (demos ? demos->size() : 0);
+      int earned = 0;
       while (state.update_credit >= 1.0 && available >= options.batch) {
         state.update_credit -= 1.0;
-        update(rho);
+        if (async) {
+          ++earned;
+        } else {
+          update(rho);
+        }
       }
       if (state.update_credit >= 1.0) state.update_credit = 1.0;  // no backlog while the buffer fills
+      if (async && earned > 0) {
+        if (Status s = async->Earn(earned, rho); !s.ok()) return async->Drain();
+      }
     }
 
     const EpisodeResult& r = env.result();
@@ -307,15 +350,22 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     line["success_rate_100"] = success_rate;
     line["mean_reward_100"] = mean_reward;
     line["rho"] = rho;
-    line["env_steps"] = state.env_steps;
-    line["updates"] = state.updates;
-    line["alpha"] = agent.alpha();
-    line["wall_s"] = elapsed;
-    episode_out << line.dump() << "\n";
-    ++state.episode;
+    {
+      const auto lock = guard();
+      line["env_steps"] = state.env_steps;
+      line["updates"] = state.updates;
+      line["alpha"] = last_alpha;
+      if (async) line["max_policy_lag"] = async->max_observed_lag();
+      line["wall_s"] = elapsed;
+      episode_out << line.dump() << "\n";
+      ++state.episode;
+    }
 
     const bool stopping = options.stop_after > 0 && state.episode - first_episode >= options.stop_after;
     if (state.episode % options.checkpoint_every == 0 || state.episode == options.episodes || stopping) {
+      if (async) {
+        if (Status s = async->Drain(); !s.ok()) return s;
+      }
       episode_out.flush();
       loss_out.flush();
       if (Status s = SaveCheckpoint(checkpoint, config, state, agent, buffer, rng); !s.ok()) return s;
@@ -330,7 +380,10 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
       p.success_rate = success_rate;
       p.rho = rho;
       p.env_steps = state.env_steps;
-      p.updates = state.updates;
+      {
+        const auto lock = guard();
+        p.updates = state.updates;
+      }
       p.env_steps_per_second = elapsed > 0 ? (state.env_steps - first_steps) / elapsed : 0.0;
       p.updates_per_second = elapsed > 0 ? (state.updates - first_updates) / elapsed : 0.0;
       const double done = static_cast<double>(state.episode - first_episode);

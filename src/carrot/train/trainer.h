@@ -44,6 +44,10 @@ struct TrainOptions {
   int max_steps = 150;                  // T_max
   int threads = 1;                      // LibTorch intra-op threads (1 is fastest for these sizes)
   int stop_after = 0;                   // > 0: checkpoint and return after this many episodes in this call
+  // sac-demo / sac: the env and the learner on two threads (async_learner.h). Not repeatable;
+  // the acting policy lacks at most max_policy_lag + 1 earned updates.
+  bool asynchronous = false;
+  int max_policy_lag = 4;               // earned updates that may wait to start (--async)
   bool quiet = false;
   learn::SacConfig sac;
   learn::PpoConfig ppo;                 // --algo ppo
