@@ -6,7 +6,8 @@ add_library(carrot_core STATIC
   carrot/core/angles.cc
   carrot/core/atomic_file.cc
   carrot/core/thread_pool.cc
-  carrot/core/machine.cc)
+  carrot/core/machine.cc
+  carrot/core/data_path.cc)
 target_include_directories(carrot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(carrot_core PUBLIC Eigen3::Eigen Threads::Threads)
 

@@ -46,6 +46,29 @@ TEST(Cli, MalformedScenarioGivesOneLineNamingFileEntryAndProblem) {
   EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
 }
 
+TEST(Cli, DefaultPolicyIsFoundFromAnyWorkingDirectory) {
+  // Once "policies/sac-demo/policy.pt: no such policy file" outside the repository root.
+  const auto scenario = TempFile("anywhere.yaml", "name: anywhere\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n");
+  const std::string command = "cd " + testing::TempDir() + " && " + std::string(CARROT_BINARY) +
+                              " run --planner policy --scenario " + scenario.string() + " --max-steps 3 --json 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << output;
+  EXPECT_NE(output.find("\"planner\""), std::string::npos) << output;
+}
+
+TEST(Cli, AGoalFarOutsideTheWorldIsAOneLineError) {
+  const auto path = TempFile("far.yaml", "name: far\nstart: {x: 0, y: 0}\ngoal: {x: 1e308, y: 10}\n");
+  for (const char* planner : {"lmpc", "rrt-lmpc"}) {
+    const CommandResult result = RunCarrot(std::string("run --planner ") + planner + " --scenario " + path.string(), true);
+    EXPECT_EQ(result.exit_code, 1) << planner;  // not an abort (134)
+    EXPECT_NE(result.output.find("far.yaml"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("outside the world"), std::string::npos) << result.output;
+  }
+}
+
 TEST(Cli, UnknownPlannerAndMissingSuiteFail) {
   EXPECT_NE(RunCarrot("run --planner teleport --suite train", true).exit_code, 0);
   EXPECT_NE(RunCarrot("run --planner lmpc --suite no/such/folder", true).exit_code, 0);

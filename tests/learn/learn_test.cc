@@ -273,7 +273,7 @@ TEST(FastUpdate, EqualsTheReferenceCqlUpdateWithSeparateEncoders) { ExpectFastUp
 
 TEST(FastUpdate, TheSharedEncoderIsOneEncoderTrainedByTheCriticsOnly) {
   learn::SacConfig config;
-  config.shared_encoder = true;
+  config.encoder = "shared";
   auto made = learn::MakeSacLearner(config, 3);
   ASSERT_TRUE(made.ok());
   learn::SacLearner& agent = *made.value();
@@ -299,6 +299,18 @@ TEST(FastUpdate, TheSharedEncoderIsOneEncoderTrainedByTheCriticsOnly) {
   EXPECT_NEAR(from_file.direction, from_agent.direction, 1e-6);
   // The reference update has no shared encoder.
   config.update = "reference";
+  EXPECT_FALSE(learn::MakeSacLearner(config, 3).ok());
+  // "critics": the two critics on one encoder, the actor on its own.
+  config.update = "fast";
+  config.encoder = "critics";
+  auto critics = learn::MakeSacLearner(config, 3);
+  ASSERT_TRUE(critics.ok());
+  const torch::Tensor critic_encoder = critics.value()->q1()->encoder()->parameters()[0];
+  EXPECT_NE(critics.value()->actor()->encoder()->parameters()[0].data_ptr(), critic_encoder.data_ptr());
+  const torch::Tensor actor_encoder_before = critics.value()->actor()->encoder()->parameters()[0].detach().clone();
+  critics.value()->Update(RandomBatch(32, 9));
+  EXPECT_FALSE(torch::equal(actor_encoder_before, critics.value()->actor()->encoder()->parameters()[0]));
+  config.encoder = "tied";
   EXPECT_FALSE(learn::MakeSacLearner(config, 3).ok());
 }
 
@@ -401,12 +413,12 @@ std::pair<fs::path, fs::path> TrainStraightAndResumed(const std::string& name,
 }
 
 // Each update path: the reference, the fast one, the fast one with a shared encoder.
-void ExpectResumeIsBitIdentical(const std::string& update, bool shared_encoder) {
-  const std::string name = update + (shared_encoder ? "-shared" : "");
+void ExpectResumeIsBitIdentical(const std::string& update, const std::string& encoder) {
+  const std::string name = update + "-" + encoder;
   auto run = [&](const fs::path& out) {
     train::TrainOptions o = TinyRun(out, Files().suite, Files().demos, 4);
     o.sac.update = update;
-    o.sac.shared_encoder = shared_encoder;
+    o.sac.encoder = encoder;
     return o;
   };
   const fs::path straight = TempFolder(name + "-straight"), stopped = TempFolder(name + "-stopped");
@@ -437,9 +449,10 @@ void ExpectResumeIsBitIdentical(const std::string& update, bool shared_encoder) 
 }
 
 TEST(Training, ResumeAfterAStopIsBitIdenticalAndContinuesTheCounter) {
-  ExpectResumeIsBitIdentical("reference", false);
-  ExpectResumeIsBitIdentical("fast", false);
-  ExpectResumeIsBitIdentical("fast", true);
+  ExpectResumeIsBitIdentical("reference", "separate");
+  ExpectResumeIsBitIdentical("fast", "separate");
+  ExpectResumeIsBitIdentical("fast", "critics");
+  ExpectResumeIsBitIdentical("fast", "shared");
 }
 
 TEST(Training, AsynchronousLearnerKeepsThePolicyLagWithinItsBoundAndResumes) {
@@ -448,7 +461,7 @@ TEST(Training, AsynchronousLearnerKeepsThePolicyLagWithinItsBoundAndResumes) {
     train::TrainOptions options = TinyRun(out, Files().suite, Files().demos, 4);
     options.asynchronous = true;
     options.max_policy_lag = max_lag;
-    options.sac.shared_encoder = true;
+    options.sac.encoder = "shared";
     options.stop_after = 2;
     ASSERT_TRUE(train::Train(options).ok());
     options.stop_after = 0;

@@ -298,6 +298,21 @@ TEST(ScenarioIoErrorTest, InfiniteNumber) {
   EXPECT_CONTAINS(heading_message, "non-finite");
 }
 
+TEST(ScenarioIoErrorTest, CoordinatesOutsideTheWorldAreRefused) {
+  // A goal at 1e308 m once reached ALGLIB as an overflow and aborted the run.
+  const std::string huge = ErrorOf("start: {x: 0.0, y: 0.0}\ngoal: {x: 1e308, y: 10}\n");
+  EXPECT_CONTAINS(huge, "bad_scenario.yaml");
+  EXPECT_CONTAINS(huge, "goal");
+  EXPECT_CONTAINS(huge, "outside the world");
+  // 100 km away: once an RRT over a 100 km box for minutes, now refused at once.
+  EXPECT_CONTAINS(ErrorOf("start: {x: 0.0, y: 0.0}\ngoal: {x: 100000, y: 0}\n"), "outside the world");
+  EXPECT_CONTAINS(ErrorOf("start: {x: -501, y: 0.0}\ngoal: {x: 1, y: 0}\n"), "start: outside the world");
+  const std::string obstacle = ErrorOf(WithObstacles("  - {type: circle, center: [499.5, 0], radius: 1}\n"));
+  EXPECT_CONTAINS(obstacle, "obstacles[0]: reaches outside the world");
+  // The edge itself is inside.
+  EXPECT_TRUE(ParseScenarios("start: {x: -500, y: 500}\ngoal: {x: 500, y: -500}\n", "edge.yaml").ok());
+}
+
 TEST(ScenarioIoErrorTest, NumberThatIsText) {
   const std::string message =
       ErrorOf(WithObstacles("  - {type: circle, center: [5.0, 5.0], radius: big}\n"));

@@ -11,6 +11,7 @@
 
 #include "carrot/body/mujoco_walker.h"
 #include "carrot/core/atomic_file.h"
+#include "carrot/core/data_path.h"
 #include "carrot/eval/benchmarks.h"
 #include "carrot/train/train_bench.h"
 #include "carrot/eval/metrics.h"
@@ -163,7 +164,8 @@ void AddRunCommand(CLI::App& app) {
     request.trials = o->trials;
     request.seed = o->seed;
     request.threads = o->threads;
-    request.stack.policy_path = o->policy.empty() && o->planner == "policy" ? learn::kDefaultPolicyPath : o->policy;
+    request.stack.policy_path =
+        o->policy.empty() && o->planner == "policy" ? FindDataPath(learn::kDefaultPolicyPath).string() : o->policy;
     request.stack.stochastic = o->stochastic;
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     request.stack.rrt = o->rrt;
@@ -232,7 +234,7 @@ void AddBenchCommand(CLI::App& app) {
       return;
     }
     BenchOptions options;
-    options.policy_path = *policy;
+    options.policy_path = *policy == learn::kDefaultPolicyPath ? FindDataPath(*policy).string() : *policy;
     if (*quick) {
       options.scenarios = 3;
       options.ipopt_samples = 100;

@@ -64,19 +64,17 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   command->add_option("--update", o->sac.update,
                       "sac/cql: fast (default) or reference (the first implementation, for comparison)")
       ->check(CLI::IsMember({"fast", "reference"}));
-  auto encoder = std::make_shared<std::string>("separate");
-  command->add_option("--encoder", *encoder,
-                      "sac/cql: separate (default: one grid encoder per network) or shared (both critics on one "
-                      "encoder, the actor on its detached features; fast update only)")
-      ->check(CLI::IsMember({"separate", "shared"}));
+  command->add_option("--encoder", o->sac.encoder,
+                      "sac/cql: separate (default: one grid encoder per network), critics (both critics on one "
+                      "encoder) or shared (one encoder, the actor on its detached features); fast update only")
+      ->check(CLI::IsMember({"separate", "critics", "shared"}));
   command->add_flag("--async", o->asynchronous,
                     "sac-demo/sac: step the env on this thread and learn on a second one (not repeatable)");
   command->add_option("--max-policy-lag", o->max_policy_lag,
                       "--async: earned updates that may wait before the env blocks (default 4)")
       ->check(CLI::Range(0, 1000));
   command->add_flag("--quiet", o->quiet, "no progress lines");
-  command->callback([o, random_steps, cql_weight, encoder]() {
-    o->sac.shared_encoder = *encoder == "shared";
+  command->callback([o, random_steps, cql_weight]() {
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
     if (o->algo == "cql") o->sac.cql_weight = *cql_weight;
     if (!o->quiet) {
@@ -87,7 +85,7 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
       } else {
         std::fprintf(stderr, "carrot train: %s %s, %d episodes, updates per step %.2f, %s update, %s encoders, %s, into %s\n",
                      o->resume ? "resuming" : "starting", o->algo.c_str(), o->episodes, o->updates_per_step,
-                     o->sac.update.c_str(), o->sac.shared_encoder ? "shared" : "separate",
+                     o->sac.update.c_str(), o->sac.encoder.c_str(),
                      o->asynchronous ? "asynchronous" : "synchronous", o->out.string().c_str());
       }
     }

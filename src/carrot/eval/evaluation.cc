@@ -1,5 +1,7 @@
 #include "carrot/eval/evaluation.h"
 
+#include "carrot/core/data_path.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -104,7 +106,9 @@ std::string Ms(const MeanStd& us, int calls) {
 
 std::vector<std::string> LearningAlgorithms() { return {"sac-demo", "sac", "ppo", "cql"}; }
 
-MethodSpec ResolveMethod(const std::string& token, const std::string& policies_folder) {
+MethodSpec ResolveMethod(const std::string& token, const std::string& policies_folder_given) {
+  const std::string policies_folder =
+      policies_folder_given.empty() ? FindDataPath(kPoliciesFolder).string() : policies_folder_given;
   MethodSpec spec;
   std::string target = token;
   if (const auto equals = token.find('='); equals != std::string::npos) {
@@ -155,7 +159,9 @@ MethodSpec ResolveMethod(const std::string& token, const std::string& policies_f
   return spec;
 }
 
-std::vector<std::string> DefaultMethods(const std::string& policies_folder) {
+std::vector<std::string> DefaultMethods(const std::string& policies_folder_given) {
+  const std::string policies_folder =
+      policies_folder_given.empty() ? FindDataPath(kPoliciesFolder).string() : policies_folder_given;
   std::vector<std::string> methods;
   for (const auto& planner : PlannerNames())
     if (planner != "policy") methods.push_back(planner);

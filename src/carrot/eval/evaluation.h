@@ -26,10 +26,11 @@ std::vector<std::string> LearningAlgorithms();
 // A model-based planner name (lmpc, rrt-lmpc, ...), a learning algorithm's name (its committed
 // policy), a run folder or policy file, or "NAME=folder-or-file". Never fails: a method that cannot
 // run comes back with `error` set.
-MethodSpec ResolveMethod(const std::string& token, const std::string& policies_folder = kPoliciesFolder);
+// policies_folder empty: kPoliciesFolder, found from any working directory (core/data_path.h).
+MethodSpec ResolveMethod(const std::string& token, const std::string& policies_folder = "");
 
 // The model-based planners, then every learning algorithm with a committed policy.
-std::vector<std::string> DefaultMethods(const std::string& policies_folder = kPoliciesFolder);
+std::vector<std::string> DefaultMethods(const std::string& policies_folder = "");
 
 struct EvaluatedSuite {
   std::string name;    // "train", "unseen" or the file / folder name

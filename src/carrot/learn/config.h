@@ -36,9 +36,13 @@ struct SacConfig {
   // How an update is computed (docs/training.md, "Update speed"): "fast" (FastSacAgent) or
   // "reference" (SacAgent, the update as first written). Both optimise the same losses.
   std::string update = "fast";
-  // Both critics on one grid encoder, the actor's head on its detached features (SAC-AE, DrQ)
-  // instead of one encoder per network. Only with the fast update.
-  bool shared_encoder = false;
+  // Grid encoders: "separate" (one per network, as SPEC 10 draws them), "critics" (both critics
+  // on one encoder, the actor on its own) or "shared" (one encoder: the critics train it, the
+  // actor's head reads its detached features, as in SAC-AE and DrQ). Fast update only, unless
+  // separate.
+  std::string encoder = "separate";
+  bool critics_share_encoder() const { return encoder != "separate"; }
+  bool actor_shares_encoder() const { return encoder == "shared"; }
   NetworkConfig network;
 
   std::string ToJson() const;

@@ -21,7 +21,7 @@ std::string SacConfig::ToJson() const {
   // Only where they differ from the reference update, so that earlier checkpoints still resume
   // under --update reference.
   if (update != "reference") json["update"] = update;
-  if (shared_encoder) json["shared_encoder"] = true;
+  if (encoder != "separate") json["encoder"] = encoder;
   if (cql_weight > 0.0) {  // only then, so that SAC checkpoints of earlier versions still resume
     json["cql_weight"] = cql_weight;
     json["cql_samples"] = cql_samples;
@@ -52,8 +52,13 @@ SacAgent::SacAgent(const SacConfig& config, uint64_t seed)
 
 StatusOr<std::unique_ptr<SacLearner>> MakeSacLearner(const SacConfig& config, uint64_t seed) {
   if (config.update == "reference") {
-    if (config.shared_encoder) return Status::Error("train: the reference update has separate encoders (use --encoder separate)");
+    if (config.encoder != "separate") {
+      return Status::Error("train: the reference update has separate encoders (use --encoder separate)");
+    }
     return std::unique_ptr<SacLearner>(std::make_unique<SacAgent>(config, seed));
+  }
+  if (config.encoder != "separate" && config.encoder != "critics" && config.encoder != "shared") {
+    return Status::Error("train: --encoder '" + config.encoder + "' is unknown (expected separate, critics or shared)");
   }
   if (config.update == "fast") return std::unique_ptr<SacLearner>(std::make_unique<FastSacAgent>(config, seed));
   return Status::Error("train: --update '" + config.update + "' is unknown (expected fast or reference)");

@@ -53,7 +53,7 @@ void LoadOptimizers(torch::serialize::InputArchive& archive, const NamedOptimize
 // What the trainer needs of a SAC learner. Two implementations: SacAgent, the reference update
 // (one network per role, every pass as written), and FastSacAgent, the same losses computed with
 // fewer passes, flat parameter buffers and the fast pooling kernel (docs/training.md,
-// "Update speed"). With SacConfig::shared_encoder false, both give the same update to float
+// "Update speed"). With SacConfig::encoder "separate", both give the same update to float
 // tolerance (tested).
 class SacLearner {
  public:
@@ -67,7 +67,7 @@ class SacLearner {
   virtual void Save(torch::serialize::OutputArchive& archive) = 0;
   virtual void Load(torch::serialize::InputArchive& archive) = 0;
   virtual double alpha() const = 0;
-  // The policy network (with its encoder: the critics' one when shared_encoder).
+  // The policy network (with its encoder: the critics' one when SacConfig::encoder is "shared").
   virtual Actor& actor() = 0;
   virtual Critic& q1() = 0;
   virtual const SacConfig& config() const = 0;
@@ -103,10 +103,9 @@ class SacAgent final : public SacLearner {
   at::Generator generator_;
 };
 
-// The fast update. Per update it runs, with separate encoders, 8 encoder forward and 3 backward
-// passes (the reference: 8 and 5: the actor loss needs no gradient through the critics'
-// encoders); with a shared encoder (SAC-AE / DrQ style: both critics on one encoder, the actor's
-// head on its detached features), 4 forward and 1 backward.
+// The fast update. Encoder passes per update (forward / backward): separate encoders 8 / 3 (the
+// reference: 8 / 5; the actor loss needs no gradient through the critics' encoders); the
+// critics on one encoder 5 / 2; one shared encoder (SAC-AE / DrQ style) 4 / 1.
 class FastSacAgent final : public SacLearner {
  public:
   FastSacAgent(const SacConfig& config, uint64_t seed);

@@ -27,10 +27,16 @@ FastSacAgent::FastSacAgent(const SacConfig& config, uint64_t seed)
     : config_(config), generator_(at::detail::createCPUGenerator(seed)) {
   torch::manual_seed(seed);  // parameter initialisation, in the reference's order
   const NetworkConfig& network = config.network;
-  if (config.shared_encoder) {
+  if (config.actor_shares_encoder()) {
     q1_ = Critic(network);
     q2_ = Critic(network, q1_->encoder());
     actor_ = Actor(network, q1_->encoder());
+    q1_target_ = Critic(network);
+    q2_target_ = Critic(network, q1_target_->encoder());
+  } else if (config.critics_share_encoder()) {
+    actor_ = Actor(network);
+    q1_ = Critic(network);
+    q2_ = Critic(network, q1_->encoder());
     q1_target_ = Critic(network);
     q2_target_ = Critic(network, q1_target_->encoder());
   } else {
@@ -50,7 +56,7 @@ FastSacAgent::FastSacAgent(const SacConfig& config, uint64_t seed)
 
 void FastSacAgent::Flatten() {
   // With a shared encoder the actor trains only its head; the encoder belongs to the critics.
-  actor_parameters_ = FlatParameters(config_.shared_encoder ? actor_->head()->parameters() : actor_->parameters());
+  actor_parameters_ = FlatParameters(config_.actor_shares_encoder() ? actor_->head()->parameters() : actor_->parameters());
   critic_parameters_ = FlatParameters(DistinctParameters({q1_.get(), q2_.get()}));
   target_parameters_ = FlatParameters(DistinctParameters({q1_target_.get(), q2_target_.get()}));
   actor_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{actor_parameters_.values()},
@@ -67,7 +73,7 @@ std::array<float, 2> FastSacAgent::Act(const torch::Tensor& grid, const torch::T
 
 torch::Tensor FastSacAgent::CriticLoss(const Batch& b, const torch::Tensor& target, SacLosses* losses) {
   const torch::Tensor features1 = q1_->Features(b.grid, b.scalars);
-  const torch::Tensor features2 = config_.shared_encoder ? features1 : q2_->Features(b.grid, b.scalars);
+  const torch::Tensor features2 = config_.critics_share_encoder() ? features1 : q2_->Features(b.grid, b.scalars);
   if (config_.cql_weight > 0.0) {
     return ConservativeCriticLoss(actor_, {&q1_, &q2_}, {features1, features2}, b, target, config_, generator_, losses);
   }
@@ -87,7 +93,7 @@ SacLosses FastSacAgent::Update(const Batch& b) {
     const SquashedSample sample = SampleSquashed(next.mean, next.log_std, generator_);
     const torch::Tensor features1 = q1_target_->Features(b.next_grid, b.next_scalars);
     const torch::Tensor features2 =
-        config_.shared_encoder ? features1 : q2_target_->Features(b.next_grid, b.next_scalars);
+        config_.critics_share_encoder() ? features1 : q2_target_->Features(b.next_grid, b.next_scalars);
     const torch::Tensor q_next =
         torch::min(q1_target_->Value(features1, sample.action), q2_target_->Value(features2, sample.action));
     target = b.reward + config_.gamma * b.not_done * (q_next - alpha * sample.log_prob);
@@ -102,7 +108,7 @@ SacLosses FastSacAgent::Update(const Batch& b) {
   torch::Tensor features1, features2, encoded;
   {
     torch::NoGradGuard no_grad;
-    if (config_.shared_encoder) {
+    if (config_.critics_share_encoder()) {
       encoded = q1_->encoder()->forward(b.grid);
       features1 = features2 = torch::cat({encoded, b.scalars}, 1);
     } else {
@@ -111,7 +117,7 @@ SacLosses FastSacAgent::Update(const Batch& b) {
     }
   }
   const GaussianOutput now =
-      config_.shared_encoder ? actor_->FromFeatures(encoded, b.scalars) : actor_->forward(b.grid, b.scalars);
+      config_.actor_shares_encoder() ? actor_->FromFeatures(encoded, b.scalars) : actor_->forward(b.grid, b.scalars);
   const SquashedSample sample = SampleSquashed(now.mean, now.log_std, generator_);
   const torch::Tensor q_new = torch::min(q1_->Value(features1, sample.action), q2_->Value(features2, sample.action));
   const torch::Tensor actor_loss = (alpha * sample.log_prob - q_new).mean();

@@ -39,16 +39,24 @@ class AlglibQpSolver final : public QpSolver {
       al_(r) = ToAlglibBound(problem.lower(r));
       au_(r) = ToAlglibBound(problem.upper(r));
     }
-    alglib::minqpsetquadraticterm(state_, h_, /*isupper=*/true);
-    alglib::minqpsetlinearterm(state_, g_);
-    alglib::minqpsetbc(state_, lower_, upper_);
-    alglib::minqpsetlc2dense(state_, a_, al_, au_, m);
-    if (warm_start && solution->size() == n) {
-      for (int i = 0; i < n; ++i) x_(i) = (*solution)(i);
-      alglib::minqpsetstartingpoint(state_, x_);
+    try {
+      alglib::minqpsetquadraticterm(state_, h_, /*isupper=*/true);
+      alglib::minqpsetlinearterm(state_, g_);
+      alglib::minqpsetbc(state_, lower_, upper_);
+      alglib::minqpsetlc2dense(state_, a_, al_, au_, m);
+      if (warm_start && solution->size() == n) {
+        for (int i = 0; i < n; ++i) x_(i) = (*solution)(i);
+        alglib::minqpsetstartingpoint(state_, x_);
+      }
+      alglib::minqpoptimize(state_);
+      alglib::minqpresultsbuf(state_, x_, report_);
+    } catch (const alglib::ap_error& error) {
+      // ALGLIB refuses non-finite or overflowing data with an exception: a failed solve, not a crash.
+      QpResult result;
+      result.status = QpStatus::kFailed;
+      result.detail = "alglib error: " + error.msg;
+      return result;
     }
-    alglib::minqpoptimize(state_);
-    alglib::minqpresultsbuf(state_, x_, report_);
     solution->resize(n);
     for (int i = 0; i < n; ++i) (*solution)(i) = x_(i);
 

@@ -29,15 +29,16 @@ struct PathSettings {
   const char* name;
   const char* description;
   const char* update;
-  bool shared_encoder;
+  const char* encoder;
   bool asynchronous;
 };
 
 constexpr PathSettings kPaths[] = {
-    {"reference", "reference update, separate encoders, one thread", "reference", false, false},
-    {"fast_separate", "fast update, separate encoders, one thread", "fast", false, false},
-    {"fast", "fast update, shared encoder, one thread", "fast", true, false},
-    {"fast_async", "fast update, shared encoder, env and learner on two threads", "fast", true, true},
+    {"reference", "reference update, separate encoders, one thread", "reference", "separate", false},
+    {"fast", "fast update, separate encoders, one thread", "fast", "separate", false},
+    {"fast_async", "fast update, separate encoders, env and learner on two threads", "fast", "separate", true},
+    {"fast_critics", "fast update, the critics on one encoder, one thread", "fast", "critics", false},
+    {"fast_shared", "fast update, one shared encoder, one thread", "fast", "shared", false},
 };
 
 }  // namespace
@@ -89,7 +90,7 @@ TrainBenchReport RunTrainBenchmark(const TrainBenchOptions& options) {
     path.description = settings.description;
     learn::SacConfig config;
     config.update = settings.update;
-    config.shared_encoder = settings.shared_encoder;
+    config.encoder = settings.encoder;
     if (!settings.asynchronous) {  // the update alone is the same code for both loop modes
       auto learner = learn::MakeSacLearner(config, options.seed);
       for (int i = 0; i < 5; ++i) learner.value()->Update(batches[i % batches.size()]);  // warm-up

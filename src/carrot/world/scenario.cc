@@ -39,8 +39,16 @@ Status ValidateScenario(const Scenario& scenario) {
     return Status::Error("goal: non-finite number");
   if (scenario.start_heading && !std::isfinite(*scenario.start_heading))
     return Status::Error("start.heading: non-finite number");
+  auto outside = [](const Eigen::Vector2d& p) {
+    return !(std::abs(p.x()) <= kWorldHalfExtent && std::abs(p.y()) <= kWorldHalfExtent);
+  };
+  const std::string limit = "outside the world (|x|, |y| <= " + std::to_string(static_cast<int>(kWorldHalfExtent)) + " m)";
+  if (outside(scenario.start)) return Status::Error("start: " + limit);
+  if (outside(scenario.goal)) return Status::Error("goal: " + limit);
   for (size_t i = 0; i < scenario.obstacles.size(); ++i) {
     const std::string entry = "obstacles[" + std::to_string(i) + "]";
+    const Box2& box = scenario.obstacles[i].bounds();
+    if (outside(box.min) || outside(box.max)) return Status::Error(entry + ": reaches " + limit);
     if (scenario.obstacles[i].SignedDistance(scenario.start) <= 0.0)
       return Status::Error(entry + ": start lies inside this obstacle");
     if (scenario.obstacles[i].SignedDistance(scenario.goal) <= 0.0)

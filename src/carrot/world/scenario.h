@@ -25,7 +25,13 @@ struct Scenario {
   double BoundedClearance(const Eigen::Vector2d& point, double exact_below) const;
 };
 
-// Checks the cross-field rules (start and goal outside every obstacle, finite values).
+// Every coordinate of a scenario (start, goal, each obstacle's bounding box) lies within this
+// distance of the origin in x and in y: a humanoid walks tens of metres in an episode, and the
+// expert's RRT samples the whole box around start, goal and obstacles.
+inline constexpr double kWorldHalfExtent = 500.0;  // m
+
+// Checks the cross-field rules (start and goal outside every obstacle, finite values inside
+// the world's extent).
 Status ValidateScenario(const Scenario& scenario);
 
 }  // namespace carrot
