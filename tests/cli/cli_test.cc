@@ -69,6 +69,18 @@ TEST(Cli, AGoalFarOutsideTheWorldIsAOneLineError) {
   }
 }
 
+TEST(Cli, BenchTrainReportsEveryUpdatePathSideBySide) {
+  const CommandResult result = RunCarrot("bench --train --quick --json", false);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto json = nlohmann::json::parse(result.output);
+  for (const char* path : {"reference", "fast", "fast_async", "fast_critics", "fast_shared"}) {
+    EXPECT_GT(json["train_env_steps_per_s"][path].get<double>(), 0.0) << path;
+    if (std::string(path) != "fast_async") EXPECT_GT(json["train_updates_per_s"][path].get<double>(), 0.0) << path;
+  }
+  EXPECT_GT(json["train_cql_update_ms"]["reference"].get<double>(), 0.0);
+  EXPECT_GT(json["train_ppo_update_ms"]["fast"].get<double>(), 0.0);
+}
+
 TEST(Cli, UnknownPlannerAndMissingSuiteFail) {
   EXPECT_NE(RunCarrot("run --planner teleport --suite train", true).exit_code, 0);
   EXPECT_NE(RunCarrot("run --planner lmpc --suite no/such/folder", true).exit_code, 0);

@@ -57,11 +57,11 @@ void Rollout::Clear() {
   end.clear();
 }
 
-PpoAgent::PpoAgent(const PpoConfig& config, uint64_t seed)
+PpoAgent::PpoAgent(const PpoConfig& config, uint64_t seed, PoolKernel pool)
     : config_(config), generator_(at::detail::createCPUGenerator(seed)) {
   torch::manual_seed(seed);  // parameter initialisation
-  actor_ = Actor(config.network);
-  value_ = ValueNet(config.network);
+  actor_ = Actor(config.network, pool);
+  value_ = ValueNet(config.network, pool);
   std::vector<torch::Tensor> parameters = actor_->parameters();
   for (const auto& p : value_->parameters()) parameters.push_back(p);
   optimizer_ = std::make_unique<torch::optim::Adam>(parameters, torch::optim::AdamOptions(config.learning_rate));

@@ -48,7 +48,8 @@ struct PpoAction {
 
 class PpoAgent {
  public:
-  PpoAgent(const PpoConfig& config, uint64_t seed);
+  // `pool`: PoolKernel::kTorch only to time the networks as first written (bench --train).
+  PpoAgent(const PpoConfig& config, uint64_t seed, PoolKernel pool = PoolKernel::kCarrot);
 
   // Samples actions for a batch of observations (grid [B, 1, 64, 64], scalars [B, 11]).
   std::vector<PpoAction> Act(const torch::Tensor& grid, const torch::Tensor& scalars);

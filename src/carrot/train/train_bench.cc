@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "carrot/learn/policy.h"
+#include "carrot/learn/ppo.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/sac.h"
 #include "carrot/learn/squashed_gaussian.h"
@@ -83,6 +84,57 @@ TrainBenchReport RunTrainBenchmark(const TrainBenchOptions& options) {
   }
   report.batch_draw_ms = 1000.0 * Seconds(drawn) / options.batches;
 
+  // CQL: the same batches (all treated as demonstrations), reference against fast update.
+  {
+    TrainBenchPair cql{"cql", "one update, batch 64, 30 sampled actions per state"};
+    learn::SacConfig config;
+    config.cql_weight = 5.0;
+    const int count = std::max(5, options.updates / 4);
+    for (const char* update : {"reference", "fast"}) {
+      config.update = update;
+      auto learner = learn::MakeSacLearner(config, options.seed);
+      learner.value()->Update(batches[0]);
+      const auto started = Clock::now();
+      for (int i = 0; i < count; ++i) learner.value()->Update(batches[i % batches.size()]);
+      (config.update == "reference" ? cql.reference_ms : cql.fast_ms) = 1000.0 * Seconds(started) / count;
+    }
+    report.others.push_back(cql);
+  }
+  // PPO: one epoch over a rollout of the batches' rows; its networks with LibTorch's pooling
+  // (as first written) against the carrot kernel.
+  {
+    learn::Rollout rollout;
+    DeterministicRng rng(options.seed + 2);
+    for (const learn::Batch& b : batches) {
+      const float* grid = b.grid.data_ptr<float>();
+      const float* scalars = b.scalars.data_ptr<float>();
+      rollout.grids.insert(rollout.grids.end(), grid, grid + b.grid.numel());
+      rollout.scalars.insert(rollout.scalars.end(), scalars, scalars + b.scalars.numel());
+      for (int64_t row = 0; row < b.grid.size(0); ++row) {
+        rollout.pre_tanh.push_back(static_cast<float>(rng.Normal(0, 1)));
+        rollout.pre_tanh.push_back(static_cast<float>(rng.Normal(0, 1)));
+        rollout.log_prob.push_back(-2.0);
+        rollout.value.push_back(rng.Normal(0, 1));
+        rollout.next_value.push_back(rng.Normal(0, 1));
+        rollout.reward.push_back(b.reward[row][0].item<double>());
+        rollout.terminal.push_back(0);
+        rollout.end.push_back(rollout.reward.size() % 100 == 0 ? 1 : 0);
+      }
+    }
+    learn::PpoConfig config;
+    config.epochs = 1;
+    TrainBenchPair ppo{"ppo", "one minibatch update of 256"};
+    for (const learn::PoolKernel pool : {learn::PoolKernel::kTorch, learn::PoolKernel::kCarrot}) {
+      learn::PpoAgent agent(config, options.seed, pool);
+      agent.Update(rollout);  // warm-up
+      const auto started = Clock::now();
+      const learn::PpoLosses losses = agent.Update(rollout);
+      const double ms = 1000.0 * Seconds(started) / std::max(1, losses.minibatches);
+      (pool == learn::PoolKernel::kTorch ? ppo.reference_ms : ppo.fast_ms) = ms;
+    }
+    report.others.push_back(ppo);
+  }
+
   const fs::path folder = fs::temp_directory_path() / ("carrot-bench-train-" + std::to_string(::getpid()));
   for (const PathSettings& settings : kPaths) {
     TrainBenchPath path;
@@ -147,6 +199,9 @@ std::string TrainBenchJson(const TrainBenchReport& report) {
   json["train_updates_per_s"] = updates;
   json["train_env_steps_per_s"] = steps;
   json["train_paths"] = paths;
+  for (const TrainBenchPair& other : report.others) {
+    json["train_" + other.name + "_update_ms"] = {{"reference", other.reference_ms}, {"fast", other.fast_ms}, {"unit", other.unit}};
+  }
   json["train_batch"] = report.batch;
   json["train_batch_draw_ms"] = report.batch_draw_ms;
   return json.dump(2);
@@ -155,15 +210,25 @@ std::string TrainBenchJson(const TrainBenchReport& report) {
 std::string TrainBenchText(const TrainBenchReport& report) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
+  out.precision(2);
   out << "SAC training, batch " << report.batch << ", " << report.updates_per_step
       << " updates per env step (the training loop: sac, random train scenarios)\n";
-  out << "  path            update [ms]  updates/s  loop env steps/s  loop updates/s   speed-up\n";
-  const double reference = report.paths.empty() ? 0.0 : report.paths.front().loop_env_steps_per_s;
+  out << "  path           update [ms]  updates/s (x ref)  loop env steps/s (x ref)  loop updates/s\n";
+  const TrainBenchPath* reference = report.paths.empty() ? nullptr : &report.paths.front();
+  auto times = [](double value, double base) { return base > 0.0 ? value / base : 0.0; };
   for (const TrainBenchPath& p : report.paths) {
+    char line[240];
+    std::snprintf(line, sizeof(line), "  %-13s %12.2f %10.1f (%4.2fx) %17.0f (%4.2fx) %15.1f   %s\n", p.name.c_str(),
+                  p.update_ms, p.updates_per_s, times(p.updates_per_s, reference->updates_per_s),
+                  p.loop_env_steps_per_s, times(p.loop_env_steps_per_s, reference->loop_env_steps_per_s),
+                  p.loop_updates_per_s, p.description.c_str());
+    out << line;
+  }
+  for (const TrainBenchPair& other : report.others) {
     char line[200];
-    std::snprintf(line, sizeof(line), "  %-14s %12.2f %10.1f %17.0f %15.1f %9.2fx   (%s)\n", p.name.c_str(),
-                  p.update_ms, p.updates_per_s, p.loop_env_steps_per_s, p.loop_updates_per_s,
-                  reference > 0 ? p.loop_env_steps_per_s / reference : 0.0, p.description.c_str());
+    std::snprintf(line, sizeof(line), "  %s, %s: reference %.2f ms, fast %.2f ms (%.2fx)\n", other.name.c_str(),
+                  other.unit.c_str(), other.reference_ms, other.fast_ms,
+                  other.fast_ms > 0 ? other.reference_ms / other.fast_ms : 0.0);
     out << line;
   }
   out.precision(2);

@@ -24,8 +24,16 @@ struct TrainBenchPath {
   long long loop_env_steps = 0;
 };
 
+// One other learner's update, first-written and fast, on the same data.
+struct TrainBenchPair {
+  std::string name;        // cql | ppo
+  std::string unit;        // what one timed call is
+  double reference_ms = 0.0, fast_ms = 0.0;
+};
+
 struct TrainBenchReport {
   std::vector<TrainBenchPath> paths;
+  std::vector<TrainBenchPair> others;
   double batch_draw_ms = 0.0;  // drawing one batch of 64 (grids rendered again), one thread
   int batch = 64;
   double updates_per_step = 0.25;
