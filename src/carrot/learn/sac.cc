@@ -31,23 +31,43 @@ std::string SacConfig::ToJson() const {
   return json.dump();
 }
 
-SacAgent::SacAgent(const SacConfig& config, uint64_t seed)
+SacLearner::SacLearner(const SacConfig& config, uint64_t seed)
     : config_(config), generator_(at::detail::createCPUGenerator(seed)) {
-  torch::manual_seed(seed);  // parameter initialisation
+  torch::manual_seed(seed);  // parameter initialisation, by the networks the derived class makes
+}
+
+void SacLearner::InitialiseTargetsAndAlpha() {
+  SoftUpdate(*q1_target_, *q1_, 1.0);
+  SoftUpdate(*q2_target_, *q2_, 1.0);
+  log_alpha_ = torch::full({1}, std::log(config_.initial_alpha), torch::requires_grad());
+  alpha_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
+                                                          torch::optim::AdamOptions(config_.alpha_lr));
+}
+
+void SacLearner::FinishUpdate(const torch::Tensor& critic_loss, const torch::Tensor& actor_loss,
+                              const torch::Tensor& log_prob, SacLosses* losses) {
+  const torch::Tensor alpha_loss = -(log_alpha_ * (log_prob.detach() + config_.target_entropy)).mean();
+  alpha_optimizer_->zero_grad();
+  alpha_loss.backward();
+  alpha_optimizer_->step();
+  losses->critic = critic_loss.item<double>();
+  losses->actor = actor_loss.item<double>();
+  losses->alpha_loss = alpha_loss.item<double>();
+  losses->alpha = alpha();
+  losses->log_prob = log_prob.mean().item<double>();
+}
+
+SacAgent::SacAgent(const SacConfig& config, uint64_t seed) : SacLearner(config, seed) {
   actor_ = Actor(config.network, PoolKernel::kTorch);
   q1_ = Critic(config.network, PoolKernel::kTorch);
   q2_ = Critic(config.network, PoolKernel::kTorch);
   q1_target_ = Critic(config.network, PoolKernel::kTorch);
   q2_target_ = Critic(config.network, PoolKernel::kTorch);
-  SoftUpdate(*q1_target_, *q1_, 1.0);
-  SoftUpdate(*q2_target_, *q2_, 1.0);
-  log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::requires_grad());
+  InitialiseTargetsAndAlpha();
   actor_optimizer_ = std::make_unique<torch::optim::Adam>(actor_->parameters(), torch::optim::AdamOptions(config.actor_lr));
   std::vector<torch::Tensor> critic_parameters = q1_->parameters();
   for (const auto& p : q2_->parameters()) critic_parameters.push_back(p);
   critic_optimizer_ = std::make_unique<torch::optim::Adam>(critic_parameters, torch::optim::AdamOptions(config.critic_lr));
-  alpha_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
-                                                          torch::optim::AdamOptions(config.alpha_lr));
 }
 
 StatusOr<std::unique_ptr<SacLearner>> MakeSacLearner(const SacConfig& config, uint64_t seed) {
@@ -64,7 +84,7 @@ StatusOr<std::unique_ptr<SacLearner>> MakeSacLearner(const SacConfig& config, ui
   return Status::Error("train: --update '" + config.update + "' is unknown (expected fast or reference)");
 }
 
-double SacAgent::alpha() const { return std::exp(log_alpha_.item<double>()); }
+double SacLearner::alpha() const { return std::exp(log_alpha_.item<double>()); }
 
 std::array<float, 2> ActWith(Actor& actor, const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic,
                              at::Generator& generator) {
@@ -75,7 +95,7 @@ std::array<float, 2> ActWith(Actor& actor, const torch::Tensor& grid, const torc
   return {p[0], p[1]};
 }
 
-std::array<float, 2> SacAgent::Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) {
+std::array<float, 2> SacLearner::Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) {
   return ActWith(actor_, grid, scalars, deterministic, generator_);
 }
 
@@ -114,19 +134,9 @@ SacLosses SacAgent::Update(const Batch& b) {
   actor_loss.backward();
   actor_optimizer_->step();
 
-  const torch::Tensor alpha_loss = -(log_alpha_ * (sample.log_prob.detach() + config_.target_entropy)).mean();
-  alpha_optimizer_->zero_grad();
-  alpha_loss.backward();
-  alpha_optimizer_->step();
-
   SoftUpdate(*q1_target_, *q1_, config_.tau);
   SoftUpdate(*q2_target_, *q2_, config_.tau);
-
-  losses.critic = critic_loss.item<double>();
-  losses.actor = actor_loss.item<double>();
-  losses.alpha_loss = alpha_loss.item<double>();
-  losses.alpha = this->alpha();
-  losses.log_prob = sample.log_prob.mean().item<double>();
+  FinishUpdate(critic_loss, actor_loss, sample.log_prob, &losses);
   return losses;
 }
 
@@ -173,65 +183,52 @@ torch::Tensor ConservativeCriticLoss(Actor& actor, const std::array<Critic*, 2>&
   return loss;
 }
 
-NamedModules SacAgent::Modules() {
+std::vector<std::pair<const char*, torch::nn::Module*>> SacLearner::Modules() {
   return {{"actor", actor_.get()}, {"q1", q1_.get()}, {"q2", q2_.get()},
           {"q1_target", q1_target_.get()}, {"q2_target", q2_target_.get()}};
 }
 
-NamedOptimizers SacAgent::Optimizers() {
+std::vector<std::pair<const char*, torch::optim::Optimizer*>> SacLearner::Optimizers() {
   return {{"actor_optimizer", actor_optimizer_.get()}, {"critic_optimizer", critic_optimizer_.get()},
           {"alpha_optimizer", alpha_optimizer_.get()}};
 }
 
-void SacAgent::Save(torch::serialize::OutputArchive& archive) {
-  SaveLearner(archive, Modules(), Optimizers(), log_alpha_, generator_);
-}
-
-void SacAgent::Load(torch::serialize::InputArchive& archive) {
-  LoadModules(archive, Modules());
-  LoadOptimizers(archive, Optimizers(), log_alpha_, generator_);
-}
-
-void SaveLearner(torch::serialize::OutputArchive& archive, const NamedModules& modules,
-                 const NamedOptimizers& optimizers, const torch::Tensor& log_alpha, const at::Generator& generator) {
-  for (const auto& [name, module] : modules) {
+void SacLearner::Save(torch::serialize::OutputArchive& archive) {
+  for (const auto& [name, module] : Modules()) {
     torch::serialize::OutputArchive sub;
     module->save(sub);
     archive.write(name, sub);
   }
-  for (const auto& [name, optimizer] : optimizers) {
+  for (const auto& [name, optimizer] : Optimizers()) {
     torch::serialize::OutputArchive sub;
     optimizer->save(sub);
     archive.write(name, sub);
   }
-  archive.write("log_alpha", log_alpha.detach().clone());
-  archive.write("generator_state", generator.get_state());
+  archive.write("log_alpha", log_alpha_.detach().clone());
+  archive.write("generator_state", generator_.get_state());
 }
 
-void LoadModules(torch::serialize::InputArchive& archive, const NamedModules& modules) {
-  for (const auto& [name, module] : modules) {
+void SacLearner::Load(torch::serialize::InputArchive& archive) {
+  for (const auto& [name, module] : Modules()) {
     torch::serialize::InputArchive sub;
     archive.read(name, sub);
     module->load(sub);
   }
-}
-
-void LoadOptimizers(torch::serialize::InputArchive& archive, const NamedOptimizers& optimizers,
-                    torch::Tensor& log_alpha, at::Generator& generator) {
-  for (const auto& [name, optimizer] : optimizers) {
+  NetworksLoaded();
+  for (const auto& [name, optimizer] : Optimizers()) {
     torch::serialize::InputArchive sub;
     archive.read(name, sub);
     optimizer->load(sub);
   }
-  torch::Tensor saved_log_alpha;
-  archive.read("log_alpha", saved_log_alpha);
+  torch::Tensor log_alpha;
+  archive.read("log_alpha", log_alpha);
   {
     torch::NoGradGuard no_grad;
-    log_alpha.copy_(saved_log_alpha);
+    log_alpha_.copy_(log_alpha);
   }
   torch::Tensor state;
   archive.read("generator_state", state);
-  generator.set_state(state);
+  generator_.set_state(state);
 }
 
 Status WritePolicyFile(const std::filesystem::path& path, SacLearner& agent, const std::string& metadata_json) {

@@ -32,9 +32,6 @@ struct SacLosses {
 // (importance sampling) and data_q [B, 1] is Q of the dataset's actions.
 torch::Tensor ConservativeGap(const torch::Tensor& proposal_q, const torch::Tensor& data_q, double temperature);
 
-// Pieces both learners share (sac.cc).
-using NamedModules = std::vector<std::pair<const char*, torch::nn::Module*>>;
-using NamedOptimizers = std::vector<std::pair<const char*, torch::optim::Optimizer*>>;
 // The squashed mean (deterministic) or a sample, for one observation, in inference mode.
 std::array<float, 2> ActWith(Actor& actor, const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic,
                              at::Generator& generator);
@@ -44,33 +41,50 @@ torch::Tensor ConservativeCriticLoss(Actor& actor, const std::array<Critic*, 2>&
                                      const std::array<torch::Tensor, 2>& features, const Batch& batch,
                                      const torch::Tensor& target, const SacConfig& config, at::Generator& generator,
                                      SacLosses* losses);
-void SaveLearner(torch::serialize::OutputArchive& archive, const NamedModules& modules,
-                 const NamedOptimizers& optimizers, const torch::Tensor& log_alpha, const at::Generator& generator);
-void LoadModules(torch::serialize::InputArchive& archive, const NamedModules& modules);
-void LoadOptimizers(torch::serialize::InputArchive& archive, const NamedOptimizers& optimizers,
-                    torch::Tensor& log_alpha, at::Generator& generator);
 
-// What the trainer needs of a SAC learner. Two implementations: SacAgent, the reference update
-// (one network per role, every pass as written), and FastSacAgent, the same losses computed with
-// fewer passes, flat parameter buffers and the fast pooling kernel (docs/training.md,
-// "Update speed"). With SacConfig::encoder "separate", both give the same update to float
-// tolerance (tested).
+// A SAC learner: the networks, optimisers, entropy coefficient and sampling generator, and what
+// the trainer needs of them. Two updates: SacAgent, the reference (one network per role, every
+// pass as written), and FastSacAgent, the same losses computed with fewer passes, flat
+// parameter buffers and the fast pooling kernel (docs/training.md, "Update speed"). With
+// SacConfig::encoder "separate", both give the same update to float tolerance (tested).
 class SacLearner {
  public:
   virtual ~SacLearner() = default;
   // A normalised action in (-1, 1)^2 for one observation: the squashed mean when
   // `deterministic`, else a sample.
-  virtual std::array<float, 2> Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) = 0;
+  std::array<float, 2> Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic);
   virtual SacLosses Update(const Batch& batch) = 0;
   // Everything needed to continue training bit for bit: networks, targets, optimisers,
   // entropy coefficient and the sampling generator.
-  virtual void Save(torch::serialize::OutputArchive& archive) = 0;
-  virtual void Load(torch::serialize::InputArchive& archive) = 0;
-  virtual double alpha() const = 0;
+  void Save(torch::serialize::OutputArchive& archive);
+  void Load(torch::serialize::InputArchive& archive);
+  double alpha() const;
   // The policy network (with its encoder: the critics' one when SacConfig::encoder is "shared").
-  virtual Actor& actor() = 0;
-  virtual Critic& q1() = 0;
-  virtual const SacConfig& config() const = 0;
+  Actor& actor() { return actor_; }
+  Critic& q1() { return q1_; }
+  const SacConfig& config() const { return config_; }
+
+ protected:
+  SacLearner(const SacConfig& config, uint64_t seed);
+  // Once the networks exist: targets copied from the critics, alpha and its optimiser.
+  void InitialiseTargetsAndAlpha();
+  // The end of every update: the entropy coefficient's step, then the reported losses.
+  void FinishUpdate(const torch::Tensor& critic_loss, const torch::Tensor& actor_loss, const torch::Tensor& log_prob,
+                    SacLosses* losses);
+  // Called between loading the networks and loading the optimisers' state.
+  virtual void NetworksLoaded() {}
+
+  SacConfig config_;
+  Actor actor_{nullptr};
+  Critic q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
+  torch::Tensor log_alpha_;
+  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
+  at::Generator generator_;
+
+ private:
+  // The parts a checkpoint holds, by archive key.
+  std::vector<std::pair<const char*, torch::nn::Module*>> Modules();
+  std::vector<std::pair<const char*, torch::optim::Optimizer*>> Optimizers();
 };
 
 // SacConfig::update "reference" or "fast"; refuses "reference" with a shared encoder.
@@ -79,28 +93,7 @@ StatusOr<std::unique_ptr<SacLearner>> MakeSacLearner(const SacConfig& config, ui
 class SacAgent final : public SacLearner {
  public:
   SacAgent(const SacConfig& config, uint64_t seed);
-
-  std::array<float, 2> Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) override;
   SacLosses Update(const Batch& batch) override;
-  void Save(torch::serialize::OutputArchive& archive) override;
-  void Load(torch::serialize::InputArchive& archive) override;
-
-  Actor& actor() override { return actor_; }
-  Critic& q1() override { return q1_; }
-  const SacConfig& config() const override { return config_; }
-  double alpha() const override;
-
- private:
-  // The parts a checkpoint holds, by archive key.
-  NamedModules Modules();
-  NamedOptimizers Optimizers();
-
-  SacConfig config_;
-  Actor actor_{nullptr};
-  Critic q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
-  torch::Tensor log_alpha_;
-  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
-  at::Generator generator_;
 };
 
 // The fast update. Encoder passes per update (forward / backward): separate encoders 8 / 3 (the
@@ -109,32 +102,17 @@ class SacAgent final : public SacLearner {
 class FastSacAgent final : public SacLearner {
  public:
   FastSacAgent(const SacConfig& config, uint64_t seed);
-
-  std::array<float, 2> Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) override;
   SacLosses Update(const Batch& batch) override;
-  void Save(torch::serialize::OutputArchive& archive) override;
-  void Load(torch::serialize::InputArchive& archive) override;
-
-  Actor& actor() override { return actor_; }
-  Critic& q1() override { return q1_; }
-  const SacConfig& config() const override { return config_; }
-  double alpha() const override;
 
  private:
   // Bellman (and CQL) loss of both critics; sets losses->q_mean (and conservative).
   torch::Tensor CriticLoss(const Batch& batch, const torch::Tensor& target, SacLosses* losses);
+  // Loading replaced the parameter tensors' storage: rebuild the flat buffers.
+  void NetworksLoaded() override { Flatten(); }
   // Flat buffers over the current parameter tensors, and optimisers over them.
   void Flatten();
-  NamedModules Modules();
-  NamedOptimizers Optimizers();
 
-  SacConfig config_;
-  Actor actor_{nullptr};
-  Critic q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
   FlatParameters actor_parameters_, critic_parameters_, target_parameters_;
-  torch::Tensor log_alpha_;
-  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
-  at::Generator generator_;
 };
 
 // Writes the actor as a policy file (policy.h), atomically.

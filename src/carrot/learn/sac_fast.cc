@@ -23,9 +23,8 @@ std::vector<torch::Tensor> DistinctParameters(std::initializer_list<const torch:
 
 }  // namespace
 
-FastSacAgent::FastSacAgent(const SacConfig& config, uint64_t seed)
-    : config_(config), generator_(at::detail::createCPUGenerator(seed)) {
-  torch::manual_seed(seed);  // parameter initialisation, in the reference's order
+FastSacAgent::FastSacAgent(const SacConfig& config, uint64_t seed) : SacLearner(config, seed) {
+  // Parameter initialisation in the reference's order (with separate encoders).
   const NetworkConfig& network = config.network;
   if (config.actor_shares_encoder()) {
     q1_ = Critic(network);
@@ -46,11 +45,7 @@ FastSacAgent::FastSacAgent(const SacConfig& config, uint64_t seed)
     q1_target_ = Critic(network);
     q2_target_ = Critic(network);
   }
-  SoftUpdate(*q1_target_, *q1_, 1.0);
-  SoftUpdate(*q2_target_, *q2_, 1.0);
-  log_alpha_ = torch::full({1}, std::log(config.initial_alpha), torch::requires_grad());
-  alpha_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
-                                                          torch::optim::AdamOptions(config.alpha_lr));
+  InitialiseTargetsAndAlpha();
   Flatten();
 }
 
@@ -63,12 +58,6 @@ void FastSacAgent::Flatten() {
                                                           torch::optim::AdamOptions(config_.actor_lr));
   critic_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{critic_parameters_.values()},
                                                            torch::optim::AdamOptions(config_.critic_lr));
-}
-
-double FastSacAgent::alpha() const { return std::exp(log_alpha_.item<double>()); }
-
-std::array<float, 2> FastSacAgent::Act(const torch::Tensor& grid, const torch::Tensor& scalars, bool deterministic) {
-  return ActWith(actor_, grid, scalars, deterministic, generator_);
 }
 
 torch::Tensor FastSacAgent::CriticLoss(const Batch& b, const torch::Tensor& target, SacLosses* losses) {
@@ -125,42 +114,12 @@ SacLosses FastSacAgent::Update(const Batch& b) {
   actor_loss.backward();
   actor_optimizer_->step();
 
-  const torch::Tensor alpha_loss = -(log_alpha_ * (sample.log_prob.detach() + config_.target_entropy)).mean();
-  alpha_optimizer_->zero_grad();
-  alpha_loss.backward();
-  alpha_optimizer_->step();
-
   {
     torch::NoGradGuard no_grad;  // Polyak average of all target parameters at once
     target_parameters_.values().mul_(1.0 - config_.tau).add_(critic_parameters_.values(), config_.tau);
   }
-
-  losses.critic = critic_loss.item<double>();
-  losses.actor = actor_loss.item<double>();
-  losses.alpha_loss = alpha_loss.item<double>();
-  losses.alpha = this->alpha();
-  losses.log_prob = sample.log_prob.mean().item<double>();
+  FinishUpdate(critic_loss, actor_loss, sample.log_prob, &losses);
   return losses;
-}
-
-NamedModules FastSacAgent::Modules() {
-  return {{"actor", actor_.get()}, {"q1", q1_.get()}, {"q2", q2_.get()},
-          {"q1_target", q1_target_.get()}, {"q2_target", q2_target_.get()}};
-}
-
-NamedOptimizers FastSacAgent::Optimizers() {
-  return {{"actor_optimizer", actor_optimizer_.get()}, {"critic_optimizer", critic_optimizer_.get()},
-          {"alpha_optimizer", alpha_optimizer_.get()}};
-}
-
-void FastSacAgent::Save(torch::serialize::OutputArchive& archive) {
-  SaveLearner(archive, Modules(), Optimizers(), log_alpha_, generator_);
-}
-
-void FastSacAgent::Load(torch::serialize::InputArchive& archive) {
-  LoadModules(archive, Modules());
-  Flatten();  // loading replaced the parameter tensors' storage: rebuild the flat buffers
-  LoadOptimizers(archive, Optimizers(), log_alpha_, generator_);
 }
 
 }  // namespace carrot::learn
