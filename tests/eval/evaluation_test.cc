@@ -73,6 +73,13 @@ TEST(Evaluation, RunJsonRoundTripsTheEpisodes) {
   episodes[1].min_clearance = std::numeric_limits<double>::infinity();
   episodes[1].fallback_steps = 3;
   episodes[1].fallback_touchdowns = 2;
+  episodes[0].diagnostics.term_sums.obstacle = 7.5;
+  episodes[0].diagnostics.term_sums.terminal = 91.0;
+  episodes[0].diagnostics.discounted_return = 80.5;
+  episodes[0].diagnostics.path_length = 12.25;
+  episodes[0].diagnostics.straight_line = 10.0;
+  episodes[0].diagnostics.turn_rate_change_sum = 1.5;
+  episodes[0].diagnostics.steering_changes = 24;
   const Summary summary = Summarise(episodes, "lmpc", "s");
   auto parsed = ParseRunJson(RunJson(summary, episodes), "run.json");
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
@@ -84,6 +91,15 @@ TEST(Evaluation, RunJsonRoundTripsTheEpisodes) {
   EXPECT_TRUE(std::isinf(parsed.value()[1].min_clearance));
   EXPECT_EQ(parsed.value()[1].fallback_steps, 3);
   EXPECT_EQ(parsed.value()[1].fallback_touchdowns, 2);
+  const EpisodeDiagnostics& d = parsed.value()[0].diagnostics;
+  EXPECT_DOUBLE_EQ(d.term_sums.obstacle, 7.5);
+  EXPECT_DOUBLE_EQ(d.term_sums.terminal, 91.0);
+  EXPECT_DOUBLE_EQ(d.discounted_return, 80.5);
+  EXPECT_DOUBLE_EQ(d.path_length, 12.25);
+  EXPECT_DOUBLE_EQ(d.straight_line, 10.0);
+  EXPECT_DOUBLE_EQ(d.turn_rate_change_sum, 1.5);
+  EXPECT_EQ(d.steering_changes, 24);
+  EXPECT_DOUBLE_EQ(Summarise(parsed.value(), "lmpc", "s").path_ratio, 1.225);
 
   const auto bad = ParseRunJson(R"({"episodes": [{"scenario": "a", "trial": 0, "outcome": "flew", "steps": 1,
                                      "time_s": 1, "reward": 0}]})", "run.json");
@@ -121,6 +137,9 @@ TEST(Evaluation, TablesShowRatiosAgainstTheReferenceAndFailedMethods) {
   EXPECT_NE(markdown.find("broken on train: carrot run crashed: signal 11"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("| 84 +- 0.0 | 91.06 |"), std::string::npos) << "paper column for lmpc on train";
   EXPECT_EQ(markdown.find("LMPC misses"), std::string::npos) << "the LIP walker has no fallback";
+  EXPECT_NE(markdown.find("| method | r_g | r_theta | r_a | r_v | r_o | step reward | R_F | discounted return |"),
+            std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| other | 0.000 | 0.000 |"), std::string::npos) << markdown;
 
   e.walker = "mujoco";
   e.results[1].episodes[1].solves_infeasible = 5;

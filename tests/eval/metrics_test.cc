@@ -99,6 +99,36 @@ TEST(Metrics, PerCallTimingFromEpisodeSums) {
   EXPECT_NEAR(s.plan_us.std, std::sqrt(8.0), 1e-12);  // values 2, 2, 8
 }
 
+TEST(Metrics, DiagnosticsPerStepPerEpisodeAndOverSuccesses) {
+  EpisodeResult a = Episode("a", 0, Outcome::kSuccess, 4.0, 100.0);  // 10 steps
+  EpisodeResult b = Episode("b", 0, Outcome::kTimeout, 12.0, -40.0);  // 30 steps
+  a.diagnostics.term_sums = {8.0, 9.0, 7.0, 6.0, 5.0, 95.0, 100.0};  // goal, heading, action, velocity, obstacle, R_F, total
+  b.diagnostics.term_sums = {12.0, 21.0, 13.0, 14.0, 15.0, -70.0, -40.0};
+  a.diagnostics.discounted_return = 90.0;
+  b.diagnostics.discounted_return = -30.0;
+  a.diagnostics.path_length = 6.0;
+  a.diagnostics.straight_line = 4.0;
+  b.diagnostics.path_length = 20.0;  // a time-out: not in the path ratio
+  b.diagnostics.straight_line = 4.0;
+  a.diagnostics.turn_rate_change_sum = 0.9;
+  a.diagnostics.direction_change_sum = 1.8;
+  a.diagnostics.steering_changes = 9;
+  b.diagnostics.turn_rate_change_sum = 2.0;
+  b.diagnostics.direction_change_sum = 0.2;
+  b.diagnostics.steering_changes = 29;
+  const Summary s = Summarise({a, b}, "m", "s");
+  EXPECT_NEAR(s.step_terms.goal, 20.0 / 40.0, 1e-12);
+  EXPECT_NEAR(s.step_terms.heading, 30.0 / 40.0, 1e-12);
+  EXPECT_NEAR(s.step_terms.obstacle, 20.0 / 40.0, 1e-12);
+  EXPECT_NEAR(s.step_terms.total, (100.0 - 95.0 - 40.0 + 70.0) / 40.0, 1e-12);  // without R_F
+  EXPECT_NEAR(s.step_terms.terminal, 25.0 / 2.0, 1e-12);                        // R_F per episode
+  EXPECT_NEAR(s.discounted_return.mean, 30.0, 1e-12);
+  EXPECT_NEAR(s.discounted_return.std, 60.0, 1e-12);
+  EXPECT_NEAR(s.path_ratio, 1.5, 1e-12);
+  EXPECT_NEAR(s.mean_turn_rate_change, 2.9 / 38.0, 1e-12);
+  EXPECT_NEAR(s.mean_direction_change, 2.0 / 38.0, 1e-12);
+}
+
 TEST(Metrics, MeanStd) {
   const MeanStd ms = ComputeMeanStd({1.0, 2.0, 3.0, 4.0});
   EXPECT_NEAR(ms.mean, 2.5, 1e-12);

@@ -275,6 +275,60 @@ TEST(NavigationEnv, RewardAddsUpToTheEpisodeTotalAndStepsAdvanceTheObservation) 
   EXPECT_NEAR(env.walker_state().time, 2.0, 1e-9);
 }
 
+// The diagnostics an episode accumulates, recomputed by hand from its recorded trace.
+TEST(NavigationEnv, DiagnosticsMatchTheRecordedTrace) {
+  Lmpc lmpc;
+  LipWalker walker;
+  EpisodeParams episode;
+  episode.record_trace = true;
+  episode.max_steps = 12;
+  episode.discount = 0.9;
+  NavigationEnv env(lmpc, walker, episode);
+  env.Reset(OneDisc(), 3);
+  const SubgoalAction actions[] = {{3.0, 0.0}, {2.0, 0.5}, {2.5, -0.3}, {1.0, 0.7}};
+  for (int t = 0; !env.done(); ++t) env.Step(actions[t % 4]);
+  const EpisodeResult& r = env.result();
+  const EpisodeDiagnostics& d = r.diagnostics;
+  ASSERT_EQ(r.trace.steps.size(), 12u);
+
+  double goal = 0, velocity = 0, total = 0, discounted = 0, power = 1, turn = 0, direction = 0;
+  for (size_t t = 0; t < r.trace.steps.size(); ++t) {
+    const StepRecord& step = r.trace.steps[t];
+    goal += step.reward.goal;
+    velocity += step.reward.velocity;
+    total += step.reward.total;
+    discounted += power * step.reward.total;
+    power *= 0.9;
+    if (t > 0) {
+      turn += std::abs(step.turn_rate - r.trace.steps[t - 1].turn_rate);
+      direction += std::abs(step.command.action.direction - r.trace.steps[t - 1].command.action.direction);
+    }
+  }
+  EXPECT_NEAR(d.term_sums.goal, goal, 1e-12);
+  EXPECT_NEAR(d.term_sums.velocity, velocity, 1e-12);
+  EXPECT_NEAR(d.term_sums.total, r.reward, 1e-9);
+  EXPECT_NEAR(d.term_sums.total, total, 1e-9);
+  EXPECT_NEAR(d.term_sums.terminal, -70.0, 1e-12);  // 12 steps are not enough for 8 m: a time-out
+  EXPECT_NEAR(d.discounted_return, discounted, 1e-9);
+  EXPECT_GT(d.discounted_return, r.reward);  // the time-out penalty, paid last, is discounted most
+  EXPECT_EQ(d.steering_changes, 11);
+  EXPECT_NEAR(d.turn_rate_change_sum, turn, 1e-12);
+  EXPECT_GT(d.turn_rate_change_sum, 0.1);
+  // phi_c alternates 0, 0.5, -0.3, 0.7: changes 0.5, 0.8, 1.0 (clipped to pi/4), 0.7, ...
+  EXPECT_NEAR(direction, 0.5 + 0.8 + 1.0 + (0.7 + 0.5 + 0.8 + 1.0) * 2, 1e-9);
+  EXPECT_NEAR(d.direction_change_sum, direction, 1e-12);
+  EXPECT_DOUBLE_EQ(d.straight_line, 8.0);
+
+  double path = 0.0;
+  Eigen::Vector2d previous = OneDisc().start;
+  for (const PathSample& sample : r.trace.path) {
+    path += (sample.position - previous).norm();
+    previous = sample.position;
+  }
+  EXPECT_NEAR(d.path_length, path, 1e-9);
+  EXPECT_GT(d.path_length, (previous - OneDisc().start).norm());
+}
+
 TEST(EnvBatch, ParallelStepsEqualSequentialOnes) {
   const auto scenarios = EmbeddedSuite("unseen").value();
   auto factory = [] { return EnvParts{std::make_unique<Lmpc>(), std::make_unique<LipWalker>()}; };

@@ -102,6 +102,30 @@ std::string Ms(const MeanStd& us, int calls) {
   return Format("%.3f +- %.3f", us.mean / 1000.0, us.std / 1000.0);
 }
 
+// Why one method scores more than another on a suite (EpisodeDiagnostics, metrics.h).
+std::string DiagnosticsTable(const Evaluation& e, const std::string& suite) {
+  std::ostringstream out;
+  out << "Per step: the mean of each reward term (each in [0, 1]) and of w . terms; per episode: R_F and the "
+         "discounted return at gamma "
+      << Format("%.2f", EpisodeParams{}.discount)
+      << "; path / straight line over successful episodes; steering as the mean change between consecutive steps.\n\n";
+  out << "| method | r_g | r_theta | r_a | r_v | r_o | step reward | R_F | discounted return | path / straight line | "
+         "mean abs d omega (rad/s) | mean abs d phi_c (rad) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& method : e.methods) {
+    const MethodResult* r = e.Find(method.name, suite);
+    if (r == nullptr || !r->ok()) continue;
+    const Summary& s = r->summary;
+    const RewardTerms& t = s.step_terms;
+    out << "| " << method.name << " | " << Format("%.3f", t.goal) << " | " << Format("%.3f", t.heading) << " | "
+        << Format("%.3f", t.action) << " | " << Format("%.3f", t.velocity) << " | " << Format("%.3f", t.obstacle)
+        << " | " << Format("%.3f", t.total) << " | " << Format("%.2f", t.terminal) << " | "
+        << Format("%.2f +- %.2f", s.discounted_return.mean, s.discounted_return.std) << " | "
+        << (s.successes ? Format("%.3f", s.path_ratio) : std::string("-")) << " | "
+        << Format("%.3f", s.mean_turn_rate_change) << " | " << Format("%.3f", s.mean_direction_change) << " |\n";
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::vector<std::string> LearningAlgorithms() { return {"sac-demo", "sac", "ppo", "cql"}; }
@@ -289,6 +313,7 @@ std::string EvaluationMarkdown(const Evaluation& e) {
       }
       out << "\n";
     }
+    out << "\n" << DiagnosticsTable(e, suite.name);
   }
 
   if (e.walker != "lip") {

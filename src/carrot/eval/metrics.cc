@@ -33,7 +33,18 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
   std::vector<double> rewards;
   double steps = 0.0, time = 0.0, success_time = 0.0, solve_sum = 0.0, solve_squares = 0.0;
   double plan_sum = 0.0, plan_squares = 0.0;
+  RewardTerms term_sums;
+  std::vector<double> discounted;
+  double path_ratio_sum = 0.0, turn_changes = 0.0, direction_changes = 0.0;
+  int steering_pairs = 0;
   for (const auto& e : episodes) {
+    const EpisodeDiagnostics& d = e.diagnostics;
+    AddTerms(d.term_sums, &term_sums);
+    discounted.push_back(d.discounted_return);
+    turn_changes += d.turn_rate_change_sum;
+    direction_changes += d.direction_change_sum;
+    steering_pairs += d.steering_changes;
+    if (e.outcome == Outcome::kSuccess && d.straight_line > 0.0) path_ratio_sum += d.path_length / d.straight_line;
     by_trial[e.trial].push_back(&e);
     rewards.push_back(e.reward);
     steps += e.steps;
@@ -75,7 +86,25 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
     summary.mean_steps = steps / episodes.size();
     summary.mean_time_s = time / episodes.size();
   }
-  if (summary.successes) summary.mean_success_time_s = success_time / summary.successes;
+  if (summary.successes) {
+    summary.mean_success_time_s = success_time / summary.successes;
+    summary.path_ratio = path_ratio_sum / summary.successes;
+  }
+  if (steps > 0.0) {
+    RewardTerms& t = summary.step_terms;
+    t.goal = term_sums.goal / steps;
+    t.heading = term_sums.heading / steps;
+    t.action = term_sums.action / steps;
+    t.velocity = term_sums.velocity / steps;
+    t.obstacle = term_sums.obstacle / steps;
+    t.total = (term_sums.total - term_sums.terminal) / steps;
+    t.terminal = term_sums.terminal / episodes.size();
+  }
+  summary.discounted_return = ComputeMeanStd(discounted);
+  if (steering_pairs) {
+    summary.mean_turn_rate_change = turn_changes / steering_pairs;
+    summary.mean_direction_change = direction_changes / steering_pairs;
+  }
   summary.solve_us = MeanStdFromSums(solve_sum, solve_squares, summary.solves);
   summary.plan_us = MeanStdFromSums(plan_sum, plan_squares, summary.plan_calls);
   return summary;

@@ -39,6 +39,14 @@ struct Summary {
   int solves_infeasible = 0;
   int fallback_steps = 0;            // full-body walkers: steps begun on the last usable plan
   int fallback_touchdowns = 0;       // and touchdowns on it (EpisodeResult)
+  // Diagnostics (EpisodeDiagnostics): why one method scores more than another.
+  // goal .. obstacle: per-step means over every step; total: the mean per-step reward without R_F
+  // (w . terms); terminal: the mean R_F per episode.
+  RewardTerms step_terms;
+  MeanStd discounted_return;           // per episode, at EpisodeParams::discount
+  double path_ratio = 0.0;             // mean of path length / straight line over successful episodes; 0 if none
+  double mean_turn_rate_change = 0.0;  // mean |omega[t] - omega[t-1]| over consecutive steps, rad/s
+  double mean_direction_change = 0.0;  // mean |phi_c[t] - phi_c[t-1]| over consecutive steps, rad
 };
 
 Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string& planner, const std::string& suite);

@@ -13,6 +13,14 @@ double NumberOr(const nlohmann::json& item, const char* key, double fallback) {
   return item[key].get<double>();
 }
 
+// The five shaping terms, and R_F when `with_terminal`.
+nlohmann::json TermsJson(const RewardTerms& t, bool with_terminal) {
+  nlohmann::json json{{"goal", t.goal}, {"heading", t.heading}, {"action", t.action}, {"velocity", t.velocity},
+                      {"obstacle", t.obstacle}};
+  if (with_terminal) json["terminal"] = t.terminal;
+  return json;
+}
+
 }  // namespace
 
 std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes, bool pretty) {
@@ -42,6 +50,14 @@ std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes
   json["planner_call_us_mean"] = s.plan_us.mean;
   json["planner_call_us_std"] = s.plan_us.std;
   json["planner_calls"] = s.plan_calls;
+  json["diagnostics"] = {{"reward_terms_per_step", TermsJson(s.step_terms, false)},
+                         {"step_reward_mean", s.step_terms.total},
+                         {"terminal_reward_mean", s.step_terms.terminal},
+                         {"discounted_return", s.discounted_return.mean},
+                         {"discounted_return_std", s.discounted_return.std},
+                         {"path_ratio", s.path_ratio},
+                         {"turn_rate_change_mean", s.mean_turn_rate_change},
+                         {"direction_change_mean", s.mean_direction_change}};
   json["episodes"] = nlohmann::json::array();
   for (const auto& e : episodes) {
     json["episodes"].push_back({{"scenario", e.scenario},
@@ -63,7 +79,14 @@ std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes
                                 {"mpc_solve_us_squares", e.solve_us_squares},
                                 {"planner_calls", e.plan_calls},
                                 {"planner_call_us_sum", e.plan_us_sum},
-                                {"planner_call_us_squares", e.plan_us_squares}});
+                                {"planner_call_us_squares", e.plan_us_squares},
+                                {"reward_terms", TermsJson(e.diagnostics.term_sums, true)},
+                                {"discounted_return", e.diagnostics.discounted_return},
+                                {"path_length_m", e.diagnostics.path_length},
+                                {"straight_line_m", e.diagnostics.straight_line},
+                                {"turn_rate_change_sum", e.diagnostics.turn_rate_change_sum},
+                                {"direction_change_sum", e.diagnostics.direction_change_sum},
+                                {"steering_changes", e.diagnostics.steering_changes}});
   }
   return pretty ? json.dump(2) : json.dump();
 }
@@ -106,6 +129,24 @@ StatusOr<std::vector<EpisodeResult>> ParseRunJson(const std::string& text, const
       e.plan_calls = item.value("planner_calls", 0);
       e.plan_us_sum = item.value("planner_call_us_sum", 0.0);
       e.plan_us_squares = item.value("planner_call_us_squares", 0.0);
+      // Diagnostics: absent from runs written before they existed (then zero).
+      EpisodeDiagnostics& d = e.diagnostics;
+      if (item.contains("reward_terms")) {
+        const auto& t = item["reward_terms"];
+        d.term_sums.goal = t.value("goal", 0.0);
+        d.term_sums.heading = t.value("heading", 0.0);
+        d.term_sums.action = t.value("action", 0.0);
+        d.term_sums.velocity = t.value("velocity", 0.0);
+        d.term_sums.obstacle = t.value("obstacle", 0.0);
+        d.term_sums.terminal = t.value("terminal", 0.0);
+        d.term_sums.total = e.reward;
+      }
+      d.discounted_return = item.value("discounted_return", 0.0);
+      d.path_length = item.value("path_length_m", 0.0);
+      d.straight_line = item.value("straight_line_m", 0.0);
+      d.turn_rate_change_sum = item.value("turn_rate_change_sum", 0.0);
+      d.direction_change_sum = item.value("direction_change_sum", 0.0);
+      d.steering_changes = item.value("steering_changes", 0);
     } catch (const nlohmann::json::exception&) {
       return Status::Error(where + ": a field has the wrong type");
     }

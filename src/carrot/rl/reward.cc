@@ -62,6 +62,16 @@ double TerminalReward(Outcome outcome, int steps, const RewardParams& params) {
   return 0.0;
 }
 
+void AddTerms(const RewardTerms& terms, RewardTerms* sum) {
+  sum->goal += terms.goal;
+  sum->heading += terms.heading;
+  sum->action += terms.action;
+  sum->velocity += terms.velocity;
+  sum->obstacle += terms.obstacle;
+  sum->terminal += terms.terminal;
+  sum->total += terms.total;
+}
+
 RewardTerms ComputeReward(const RewardInput& input, const std::vector<Obstacle>& obstacles,
                           const RewardParams& params) {
   RewardTerms terms;

@@ -85,6 +85,9 @@ struct RewardTerms {
   double total = 0.0;
 };
 
+// sum += terms, term by term (total included).
+void AddTerms(const RewardTerms& terms, RewardTerms* sum);
+
 // Everything the per-step reward needs, measured at the starts of steps t-1 and t.
 struct RewardInput {
   Eigen::Vector2d previous_position = Eigen::Vector2d::Zero();

@@ -70,6 +70,9 @@ const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed)
   result_.min_clearance = std::numeric_limits<double>::infinity();
   last_ = StepResult{};
   previous_action_ = SubgoalAction{};
+  previous_turn_rate_ = 0.0;
+  discount_power_ = 1.0;
+  result_.diagnostics.straight_line = (scenario_.goal - scenario_.start).norm();
   first_step_ = true;
   solve_us_sum_ = 0.0;
   fallback_.Reset();
@@ -154,8 +157,10 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
       result_.trace.solves.push_back({step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints});
     }
     for (int s = 0; s < episode_.collision_substeps; ++s) {
+      const Eigen::Vector2d before = walker_.state().com.position;
       walker_.Advance(substep_);
       const WalkerState& moved = walker_.state();
+      result_.diagnostics.path_length += (moved.com.position - before).norm();
       const double clearance = scenario_.BoundedClearance(moved.com.position, kExactClearanceBelow);
       step_clearance = std::min(step_clearance, clearance);
       if (episode_.record_trace) {
@@ -207,6 +212,17 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
   last_.truncated = outcome == Outcome::kTimeout;
   last_.clearance = step_clearance;
   last_.footstep = footstep;
+
+  EpisodeDiagnostics& d = result_.diagnostics;
+  AddTerms(last_.reward, &d.term_sums);
+  d.discounted_return += discount_power_ * last_.reward.total;
+  discount_power_ *= episode_.discount;
+  if (!first_step_) {
+    d.turn_rate_change_sum += std::abs(next_turn_rate - previous_turn_rate_);
+    d.direction_change_sum += std::abs(command.action.direction - previous_action_.direction);
+    ++d.steering_changes;
+  }
+  previous_turn_rate_ = next_turn_rate;
   previous_action_ = command.action;
   first_step_ = false;
 

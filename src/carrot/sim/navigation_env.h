@@ -26,6 +26,7 @@ struct EpisodeParams {
   double mpc_rate_hz = 20.0;      // re-solve rate during a step (>= 20 Hz, SPEC 5)
   int collision_substeps = 5;     // CoM path samples per control period (every 0.01 s at 20 Hz)
   bool record_trace = false;      // keep the full trajectory (for --out)
+  double discount = 0.99;         // gamma of EpisodeDiagnostics::discounted_return (SAC's gamma, SPEC 10)
 };
 
 // The scalar part of the state, in this order (SI units, world frame).
@@ -97,6 +98,18 @@ struct EpisodeTrace {
   JointTrace joints;  // full-body walkers only
 };
 
+// Why one method scores more than another: the reward split into its terms, the discounted
+// objective a learner maximises, how far it walked and how much it steered.
+struct EpisodeDiagnostics {
+  RewardTerms term_sums;            // each term summed over the steps (terminal: R_F; total: the episode reward)
+  double discounted_return = 0.0;   // sum_t gamma^t r_t, t = 0 for the first step's reward
+  double path_length = 0.0;         // CoM distance walked, m (summed over the collision samples)
+  double straight_line = 0.0;       // |goal - start|, m
+  double turn_rate_change_sum = 0.0;  // sum over consecutive steps of |omega[t] - omega[t-1]|, rad/s
+  double direction_change_sum = 0.0;  // sum over consecutive steps of |phi_c[t] - phi_c[t-1]|, rad
+  int steering_changes = 0;           // consecutive step pairs in the two sums (steps - 1)
+};
+
 // Running totals of an episode; complete once the env reports terminated or truncated.
 struct EpisodeResult {
   std::string scenario;
@@ -123,6 +136,7 @@ struct EpisodeResult {
   int plan_calls = 0;             // subgoal planner calls (one per walking step), timed by RunEpisode
   double plan_us_sum = 0.0;
   double plan_us_squares = 0.0;
+  EpisodeDiagnostics diagnostics;
   EpisodeTrace trace;           // filled when EpisodeParams::record_trace
 };
 
@@ -178,6 +192,8 @@ class NavigationEnv {
   StepResult last_;
   EpisodeResult result_;
   SubgoalAction previous_action_;
+  double previous_turn_rate_ = 0.0;
+  double discount_power_ = 1.0;  // gamma^t of the next reward
   bool first_step_ = true;
   double solve_us_sum_ = 0.0;
   PlanFallback fallback_;  // walkers whose falls are physical only
