@@ -172,7 +172,7 @@ TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
   learn::Batch batch;
   batch.grid = torch::zeros({n, 1, learn::kGridSide, learn::kGridSide});
   batch.next_grid = batch.grid.clone();
-  batch.scalars = torch::rand({n, learn::kScalarInputs});
+  batch.scalars = torch::rand({n, kScalarCount});
   batch.next_scalars = batch.scalars.clone();
   batch.action = torch::full({n, 2}, 0.5f);
   batch.reward = torch::ones({n, 1});
@@ -201,6 +201,40 @@ TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
   EXPECT_LT(cql_gap, sac_gap - 1.0) << "SAC gap " << sac_gap << ", CQL gap " << cql_gap;
 }
 
+TEST(Cql, TheTemperatureStaysBelowItsBoundOnABatchThatPushesItUp) {
+  // An entropy target no policy can reach makes every temperature step go up.
+  torch::manual_seed(4);
+  const int64_t n = 32;
+  learn::Batch batch;
+  batch.grid = torch::zeros({n, 1, learn::kGridSide, learn::kGridSide});
+  batch.next_grid = batch.grid.clone();
+  batch.scalars = torch::rand({n, kScalarCount});
+  batch.next_scalars = batch.scalars.clone();
+  batch.action = torch::full({n, 2}, 0.5f);
+  batch.reward = torch::ones({n, 1});
+  batch.not_done = torch::ones({n, 1});
+  auto alpha_after = [&](double max_alpha) {
+    learn::SacConfig config;
+    config.network.channels = {2, 4, 4};
+    config.network.encoder_hidden = 32;
+    config.network.features = 32;
+    config.network.hidden = {64, 64, 32};
+    config.cql_weight = 5.0;
+    config.target_entropy = 10.0;
+    config.alpha_lr = 0.1;
+    config.max_alpha = max_alpha;
+    auto agent = learn::MakeSacLearner(config, 7);
+    double highest = 0.0;
+    for (int i = 0; i < 60; ++i) highest = std::max(highest, agent.value()->Update(batch).alpha);
+    return std::make_pair(agent.value()->alpha(), highest);
+  };
+  const auto [free_alpha, free_highest] = alpha_after(0.0);
+  const auto [bounded_alpha, bounded_highest] = alpha_after(1.0);
+  EXPECT_GT(free_alpha, 5.0) << "the batch must push an unbounded temperature up";
+  EXPECT_LE(bounded_highest, 1.0 + 1e-6);
+  EXPECT_NEAR(bounded_alpha, 1.0, 1e-6);
+}
+
 TEST(FastUpdate, PoolingKernelGivesLibTorchsValuesAndGradients) {
   // Rounded ReLU outputs: most windows hold ties, where LibTorch gives the whole gradient to the
   // first maximum in row-major order.
@@ -224,8 +258,8 @@ learn::Batch RandomBatch(int64_t n, uint64_t seed) {
   learn::Batch b;
   b.grid = (torch::rand({n, 1, learn::kGridSide, learn::kGridSide}) > 0.85).to(torch::kFloat);
   b.next_grid = (torch::rand({n, 1, learn::kGridSide, learn::kGridSide}) > 0.85).to(torch::kFloat);
-  b.scalars = torch::randn({n, learn::kScalarInputs});
-  b.next_scalars = torch::randn({n, learn::kScalarInputs});
+  b.scalars = torch::randn({n, kScalarCount});
+  b.next_scalars = torch::randn({n, kScalarCount});
   b.action = torch::rand({n, 2}) * 2 - 1;
   b.reward = torch::randn({n, 1});
   b.not_done = (torch::rand({n, 1}) > 0.1).to(torch::kFloat);
@@ -271,6 +305,34 @@ TEST(FastUpdate, EqualsTheReferenceUpdateWithSeparateEncoders) { ExpectFastUpdat
 
 TEST(FastUpdate, EqualsTheReferenceCqlUpdateWithSeparateEncoders) { ExpectFastUpdateEqualsReference(5.0); }
 
+// Observation version 1 networks (11 scalar inputs) read only the first 11 scalars; version 2
+// networks also read omega and the last command.
+TEST(PolicyFile, VersionOneNetworksIgnoreTheVersionTwoScalars) {
+  for (int inputs : {kScalarCountV1, static_cast<int>(kScalarCount)}) {
+    learn::SacConfig config;
+    config.network.scalar_inputs = inputs;
+    auto made = learn::MakeSacLearner(config, 5);
+    ASSERT_TRUE(made.ok());
+    const fs::path file = TempFolder("inputs" + std::to_string(inputs)) / "policy.pt";
+    ASSERT_TRUE(learn::WritePolicyFile(file, *made.value(), "{}").ok());
+    auto policy = learn::Policy::Load(file);
+    ASSERT_TRUE(policy.ok()) << policy.status().message();
+    Observation observation;
+    observation.scalars = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 0.0, 0.0, 0.0};
+    const SubgoalAction before = policy.value()->Act(observation, false);
+    observation.scalars[kTurnRate] = 0.4;
+    observation.scalars[kPreviousDistance] = 3.0;
+    observation.scalars[kPreviousDirection] = -0.7;
+    const SubgoalAction after = policy.value()->Act(observation, false);
+    const double change = std::abs(after.distance - before.distance) + std::abs(after.direction - before.direction);
+    if (inputs == kScalarCountV1) {
+      EXPECT_EQ(change, 0.0);
+    } else {
+      EXPECT_GT(change, 1e-6);
+    }
+  }
+}
+
 TEST(FastUpdate, TheSharedEncoderIsOneEncoderTrainedByTheCriticsOnly) {
   learn::SacConfig config;
   config.encoder = "shared";
@@ -291,7 +353,7 @@ TEST(FastUpdate, TheSharedEncoderIsOneEncoderTrainedByTheCriticsOnly) {
   ASSERT_TRUE(policy.ok()) << policy.status().message();
   Observation observation;
   observation.grid = OccupancyGrid();
-  observation.scalars = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1};
+  observation.scalars = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 0.2, 1.5, -0.3};
   const SubgoalAction from_file = policy.value()->Act(observation, false);
   const auto a = agent.Act(learn::GridTensor(observation.grid), learn::ScalarTensor(observation.scalars), true);
   const SubgoalAction from_agent = learn::ActionFromNormalised(a[0], a[1]);

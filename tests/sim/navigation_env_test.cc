@@ -275,6 +275,31 @@ TEST(NavigationEnv, RewardAddsUpToTheEpisodeTotalAndStepsAdvanceTheObservation) 
   EXPECT_NEAR(env.walker_state().time, 2.0, 1e-9);
 }
 
+// Observation version 2: the last command and the turning rate in progress.
+TEST(NavigationEnv, ObservationCarriesTheLastCommandAndTheTurnRate) {
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  const Observation& first = env.Reset(OneDisc(), 1);
+  EXPECT_DOUBLE_EQ(first.scalars[kTurnRate], 0.0);
+  EXPECT_DOUBLE_EQ(first.scalars[kPreviousDistance], 0.0);
+  EXPECT_DOUBLE_EQ(first.scalars[kPreviousDirection], 0.0);
+  EXPECT_EQ(env.planner_observation().previous_action.distance, 0.0);
+  env.Step(SubgoalAction{2.4, 2.0});  // phi_c is clipped to pi/4
+  const Observation& o = env.observation();
+  EXPECT_DOUBLE_EQ(o.scalars[kPreviousDistance], 2.4);
+  EXPECT_DOUBLE_EQ(o.scalars[kPreviousDirection], kPi / 4);
+  EXPECT_DOUBLE_EQ(o.scalars[kTurnRate], env.walker_state().turn_rate);
+  EXPECT_GT(o.scalars[kTurnRate], 0.05);  // turning left toward the clipped subgoal
+  EXPECT_DOUBLE_EQ(env.planner_observation().previous_action.direction, kPi / 4);
+  const auto n = NormalisedScalars(o);
+  EXPECT_FLOAT_EQ(n[kPreviousDistance], static_cast<float>(2.0 * 2.4 / 3.0 - 1.0));
+  EXPECT_FLOAT_EQ(n[kPreviousDirection], 1.0f);
+  EXPECT_FLOAT_EQ(n[kTurnRate], static_cast<float>(o.scalars[kTurnRate] / 0.5));
+  EXPECT_EQ(kScalarCountV1, 11);
+  EXPECT_STREQ(ScalarNames()[kPreviousDirection], "phi_c_prev");
+}
+
 // The diagnostics an episode accumulates, recomputed by hand from its recorded trace.
 TEST(NavigationEnv, DiagnosticsMatchTheRecordedTrace) {
   Lmpc lmpc;

@@ -156,6 +156,56 @@ TEST(GeneratorTest, GenerationIsDeterministic) {
   EXPECT_NE(SuiteText(GenerateSuite(SuiteKind::kUnseen, kUnseenSeed + 1)), unseen_a);
 }
 
+TEST(GeneratorTest, StressSuiteHasSixFamiliesOfFiveSolvableScenarios) {
+  const std::vector<Scenario> stress = EmbeddedSuite("stress").value();
+  ASSERT_EQ(stress.size(), 30u);
+  EXPECT_EQ(SuiteText(stress), SuiteText(GenerateSuite(SuiteKind::kStress, kStressSeed)));  // deterministic
+  EXPECT_NE(SuiteText(stress), SuiteText(GenerateSuite(SuiteKind::kStress, kStressSeed + 1)));
+  const GeneratorParams params;
+  std::set<std::string> names;
+  for (size_t i = 0; i < stress.size(); ++i) {
+    const Scenario& s = stress[i];
+    SCOPED_TRACE(s.name);
+    const std::string& family = StressFamilies()[i / 5];
+    EXPECT_EQ(s.name, "stress-" + family + "-" + std::to_string(i % 5));
+    names.insert(s.name);
+    EXPECT_TRUE(ValidateScenario(s).ok()) << ValidateScenario(s).message();
+    EXPECT_TRUE(HasCollisionFreePath(s, params));
+    EXPECT_GE(s.goal.norm(), 8.0 - 1e-3);
+    for (const auto& o : s.obstacles) {
+      EXPECT_GE(o.SignedDistance(s.start), params.endpoint_clearance);
+      EXPECT_GE(o.SignedDistance(s.goal), params.endpoint_clearance);
+    }
+    const int count = static_cast<int>(s.obstacles.size());
+    if (family == "dense") {
+      EXPECT_GE(count, 10);
+      EXPECT_LE(count, 14);
+    }
+    if (family == "behind") {
+      ASSERT_TRUE(s.start_heading.has_value());
+      const double to_goal = std::atan2(s.goal.y(), s.goal.x());
+      EXPECT_GE(std::abs(WrapAngle(*s.start_heading - to_goal)), kPi / 2 - 1e-3);  // the goal is beside or behind
+    }
+    if (family == "large") {
+      int large = 0;
+      for (const auto& o : s.obstacles) large += o.type() == ShapeType::kCircle && o.circle().radius >= 1.4;
+      EXPECT_GE(large, 2);
+    }
+    if (family == "trap") EXPECT_GE(count, 3);      // the U's three walls
+    if (family == "corridor") EXPECT_EQ(count, 4);  // two walls and two blocks
+    // The U lies across the straight line: walking straight at the goal ends inside it.
+    if (family == "trap") {
+      Scenario straight;
+      straight.goal = s.goal;
+      straight.obstacles = s.obstacles;
+      bool blocked = false;
+      for (double t = 0.0; t <= 1.0; t += 0.005) blocked |= straight.BoundedClearance(t * s.goal, 1.0) < 0.25;
+      EXPECT_TRUE(blocked);
+    }
+  }
+  EXPECT_EQ(names.size(), 30u);
+}
+
 TEST(GeneratorTest, GoldenFirstObstaclesOfTheEmbeddedSuites) {
   // Golden values observed from the generator when this test was written: any change of the
   // generator, its parameters, seeds or RNG breaks the embedded suites and must fail here.

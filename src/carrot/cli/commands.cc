@@ -124,7 +124,7 @@ void AddRunCommand(CLI::App& app) {
                       "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC), nmpc (nonlinear MPC toward the goal, IPOPT), policy (a trained policy, --policy FILE)");
   command->add_option("--policy", o->policy, "policy file for --planner policy (default: the committed policies/sac-demo/policy.pt)");
   command->add_flag("--stochastic", o->stochastic, "policy: sample actions instead of the deterministic mean");
-  auto* suite = command->add_option("--suite", o->suite, "train, unseen, or a scenario file / folder");
+  auto* suite = command->add_option("--suite", o->suite, "train, unseen, stress, or a scenario file / folder");
   auto* scenario = command->add_option("--scenario", o->scenario, "one scenario file");
   auto* suite_dir = command->add_option("--suite-dir", o->suite_dir, "folder of scenario files");
   suite->excludes(scenario)->excludes(suite_dir);

@@ -29,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvaluateOptions {
-  std::string suites = "train,unseen";
+  std::string suites = "train,unseen,stress";
   std::string methods;  // empty: DefaultMethods()
   std::string runs;     // extra training-run folders for the curves
   std::string out;
@@ -59,7 +59,7 @@ std::vector<std::string> SplitList(const std::string& text) {
 }
 
 std::string SuiteName(const std::string& source) {
-  if (source == "train" || source == "unseen") return source;
+  if (source == "train" || source == "unseen" || source == "stress") return source;
   const fs::path path = fs::path(source).lexically_normal();
   std::string name = path.filename().string();
   if (name.empty()) name = path.parent_path().filename().string();
@@ -258,7 +258,7 @@ policies/), any run folder or policy file, or NAME=PATH. Each (method, suite) ru
 Writes to --out: results.json, results.md (also printed), runs/*.json, traces/ (trial 0),
 figures/*.png and *.svg, report.html.)");
   auto o = std::make_shared<EvaluateOptions>();
-  command->add_option("--suite", o->suites, "comma-separated suites: train, unseen, or files / folders (default train,unseen)");
+  command->add_option("--suite", o->suites, "comma-separated suites: train, unseen, stress, or files / folders (default train,unseen,stress)");
   command->add_option("--methods", o->methods, "comma-separated methods (default: lmpc, rrt-lmpc, nmpc and every committed policy)");
   command->add_option("--trials", o->trials, "full passes over each suite (default 4)")->check(CLI::Range(1, 1000));
   command->add_option("--out", o->out, "output folder")->required();

@@ -74,9 +74,15 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "--async: earned updates that may wait before the env blocks (default 4)")
       ->check(CLI::Range(0, 1000));
   command->add_flag("--quiet", o->quiet, "no progress lines");
-  command->callback([o, random_steps, cql_weight]() {
+  auto max_alpha = std::make_shared<double>(1.0);
+  command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 1; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  command->callback([o, random_steps, cql_weight, max_alpha]() {
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
-    if (o->algo == "cql") o->sac.cql_weight = *cql_weight;
+    if (o->algo == "cql") {
+      o->sac.cql_weight = *cql_weight;
+      o->sac.max_alpha = *max_alpha;
+    }
     if (!o->quiet) {
       if (o->algo == "cql") {
         std::fprintf(stderr, "carrot train: %s cql (offline on %s), %d episodes of %d updates, into %s\n",

@@ -217,7 +217,9 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     std::string scalar_names;
     std::vector<std::string> expected(ScalarNames().begin(), ScalarNames().end());
     if (!string_attribute("scalar_names", &scalar_names) || Split(scalar_names, ',') != expected) {
-      return Status::Error(name + ": attribute 'scalar_names' does not match this carrot's observation layout");
+      return Status::Error(name + ": attribute 'scalar_names' does not match this carrot's observation layout (" +
+                           std::to_string(expected.size()) +
+                           " scalars, observation version 2): collect the demonstrations again with `carrot collect`");
     }
     std::string scenario_names;
     string_attribute("scenario_names", &scenario_names);

@@ -14,6 +14,9 @@ struct NetworkConfig {
   std::array<int, 3> hidden = {128, 128, 64}; // head FC widths (the fourth layer is the output)
   double log_std_min = -5.0;
   double log_std_max = 2.0;
+  // Scalar inputs: the observation version's count (sim/navigation_env.h): 14 for version 2
+  // (adds omega and the last command), 11 for version 1 (policies trained before it).
+  int scalar_inputs = 14;
 
   std::string ToJson() const;
   bool operator==(const NetworkConfig& other) const = default;
@@ -27,6 +30,10 @@ struct SacConfig {
   double tau = 0.005;             // target smoothing, ours (the common SAC default)
   double target_entropy = -0.5;   // SPEC 10, of the normalised 2-D action
   double initial_alpha = 0.1;     // ours
+  // Upper bound of the learned temperature; 0: unbounded (SAC as published). The committed CQL
+  // run without a bound drove alpha from 0.1 to 774 and its critics to -8 000 (docs/training.md),
+  // so --algo cql bounds it at 1, the scale of one step's reward (ours).
+  double max_alpha = 0.0;
   // Conservative Q-learning (CQL(H), Kumar et al. 2020) on top of SAC: 0 is plain SAC. The
   // critics also minimise cql_weight * (T logsumexp(Q(s, a~mu) / T) - Q(s, a_data)), with
   // cql_samples actions each from the uniform, pi(.|s) and pi(.|s') proposals.

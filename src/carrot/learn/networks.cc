@@ -15,7 +15,12 @@ std::string NetworkConfig::ToJson() const {
   json["hidden"] = hidden;
   json["log_std_min"] = log_std_min;
   json["log_std_max"] = log_std_max;
+  if (scalar_inputs != 11) json["scalar_inputs"] = scalar_inputs;  // absent: observation version 1
   return json.dump();
+}
+
+torch::Tensor ScalarInputs(const torch::Tensor& scalars, const NetworkConfig& config) {
+  return scalars.size(1) == config.scalar_inputs ? scalars : scalars.narrow(1, 0, config.scalar_inputs);
 }
 
 EncoderImpl::EncoderImpl(const NetworkConfig& c, PoolKernel pool) : pool_(pool) {
@@ -60,7 +65,7 @@ ActorImpl::ActorImpl(const NetworkConfig& config, PoolKernel pool) : ActorImpl(c
 
 ActorImpl::ActorImpl(const NetworkConfig& config, Encoder shared_encoder) : config_(config) {
   encoder_ = register_module("encoder", std::move(shared_encoder));
-  head_ = register_module("head", Head(config.features + kScalarInputs, config, 2 * kActionDims));
+  head_ = register_module("head", Head(config.features + config.scalar_inputs, config, 2 * kActionDims));
 }
 
 GaussianOutput ActorImpl::forward(const torch::Tensor& grid, const torch::Tensor& scalars) {
@@ -68,7 +73,7 @@ GaussianOutput ActorImpl::forward(const torch::Tensor& grid, const torch::Tensor
 }
 
 GaussianOutput ActorImpl::FromFeatures(const torch::Tensor& features, const torch::Tensor& scalars) {
-  const torch::Tensor out = head_(torch::cat({features, scalars}, 1));
+  const torch::Tensor out = head_(torch::cat({features, ScalarInputs(scalars, config_)}, 1));
   GaussianOutput g;
   g.mean = out.slice(1, 0, kActionDims);
   g.log_std = out.slice(1, kActionDims, 2 * kActionDims).clamp(config_.log_std_min, config_.log_std_max);
@@ -77,17 +82,17 @@ GaussianOutput ActorImpl::FromFeatures(const torch::Tensor& features, const torc
 
 CriticImpl::CriticImpl(const NetworkConfig& config, PoolKernel pool) : CriticImpl(config, Encoder(config, pool)) {}
 
-CriticImpl::CriticImpl(const NetworkConfig& config, Encoder shared_encoder) {
+CriticImpl::CriticImpl(const NetworkConfig& config, Encoder shared_encoder) : config_(config) {
   encoder_ = register_module("encoder", std::move(shared_encoder));
-  head_ = register_module("head", Head(config.features + kScalarInputs + kActionDims, config, 1));
+  head_ = register_module("head", Head(config.features + config.scalar_inputs + kActionDims, config, 1));
 }
 
 torch::Tensor CriticImpl::forward(const torch::Tensor& grid, const torch::Tensor& scalars, const torch::Tensor& action) {
-  return head_(torch::cat({encoder_(grid), scalars, action}, 1));
+  return head_(torch::cat({encoder_(grid), ScalarInputs(scalars, config_), action}, 1));
 }
 
 torch::Tensor CriticImpl::Features(const torch::Tensor& grid, const torch::Tensor& scalars) {
-  return torch::cat({encoder_(grid), scalars}, 1);
+  return torch::cat({encoder_(grid), ScalarInputs(scalars, config_)}, 1);
 }
 
 torch::Tensor CriticImpl::Value(const torch::Tensor& features, const torch::Tensor& action) {
@@ -100,13 +105,13 @@ torch::Tensor CriticImpl::Values(const torch::Tensor& features, const torch::Ten
   return head_(torch::cat({repeated, actions}, 2).reshape({batch * count, -1})).reshape({batch, count});
 }
 
-ValueNetImpl::ValueNetImpl(const NetworkConfig& config, PoolKernel pool) {
+ValueNetImpl::ValueNetImpl(const NetworkConfig& config, PoolKernel pool) : config_(config) {
   encoder_ = register_module("encoder", Encoder(config, pool));
-  head_ = register_module("head", Head(config.features + kScalarInputs, config, 1));
+  head_ = register_module("head", Head(config.features + config.scalar_inputs, config, 1));
 }
 
 torch::Tensor ValueNetImpl::forward(const torch::Tensor& grid, const torch::Tensor& scalars) {
-  return head_(torch::cat({encoder_(grid), scalars}, 1));
+  return head_(torch::cat({encoder_(grid), ScalarInputs(scalars, config_)}, 1));
 }
 
 FlatParameters::FlatParameters(const std::vector<torch::Tensor>& parameters) {

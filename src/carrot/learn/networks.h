@@ -6,7 +6,8 @@
 // fully connected layers down to 64 features. The first conv has stride 2 (ours): on two CPU
 // cores LibTorch 1.13 spends most of an update in the 64 x 64 layer's pooling and ReLU
 // backward, and a stride-2 first layer cut a full SAC update from 110 ms to 38 ms
-// (64 -> 32 -> 16 -> 8 -> 4 cells). The 11 normalised scalars (sim/navigation_env.h) are concatenated to the
+// (64 -> 32 -> 16 -> 8 -> 4 cells). The first NetworkConfig::scalar_inputs normalised scalars
+// (sim/navigation_env.h: 14 for observation version 2, 11 for version 1) are concatenated to the
 // features; the critic also concatenates the normalised action.
 // Actor head: four FC layers -> mean and log-std of a 2-D Gaussian (tanh-squashed outside).
 // Critic head: four FC layers -> scalar Q. SAC uses two critics and their target copies.
@@ -22,12 +23,15 @@
 namespace carrot::learn {
 
 inline constexpr int kGridSide = 64;
-inline constexpr int kScalarInputs = 11;
 inline constexpr int kActionDims = 2;
 
 // Which 2x2 max-pooling the encoder runs. Both give the same values and gradients (tested);
 // kCarrot (max_pool.h) is several times faster. kTorch is kept for the reference SAC update.
 enum class PoolKernel { kCarrot, kTorch };
+
+// The network's inputs among `scalars` ([B, kScalarCount] or already [B, scalar_inputs]): the first
+// config.scalar_inputs columns (a view).
+torch::Tensor ScalarInputs(const torch::Tensor& scalars, const NetworkConfig& config);
 
 class EncoderImpl : public torch::nn::Module {
  public:
@@ -95,6 +99,7 @@ class CriticImpl : public torch::nn::Module {
   Encoder& encoder() { return encoder_; }
 
  private:
+  NetworkConfig config_;
   Encoder encoder_{nullptr};
   Head head_{nullptr};
 };
@@ -107,6 +112,7 @@ class ValueNetImpl : public torch::nn::Module {
   torch::Tensor forward(const torch::Tensor& grid, const torch::Tensor& scalars);  // [B, 1]
 
  private:
+  NetworkConfig config_;
   Encoder encoder_{nullptr};
   Head head_{nullptr};
 };

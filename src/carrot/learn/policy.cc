@@ -30,6 +30,9 @@ NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
   c.hidden = json.at("hidden").get<std::array<int, 3>>();
   c.log_std_min = json.at("log_std_min").get<double>();
   c.log_std_max = json.at("log_std_max").get<double>();
+  c.scalar_inputs = json.value("scalar_inputs", kScalarCountV1);  // absent: observation version 1
+  if (c.scalar_inputs != kScalarCountV1 && c.scalar_inputs != kScalarCount)
+    throw std::runtime_error("network 'scalar_inputs' must be 11 or 14, is " + std::to_string(c.scalar_inputs));
   return c;
 }
 }  // namespace
@@ -87,7 +90,8 @@ PolicyPlanner::PolicyPlanner(std::unique_ptr<Policy> policy, bool stochastic, co
 void PolicyPlanner::Reset(const Scenario&, uint64_t seed) { policy_->Seed(seed); }
 
 SubgoalCommand PolicyPlanner::Plan(const PlannerObservation& observation) {
-  FillObservation(*observation.scenario, observation.walker, *observation.local_map, &observation_);
+  FillObservation(*observation.scenario, observation.walker, *observation.local_map, observation.previous_action,
+                  &observation_);
   return CommandFromAction(policy_->Act(observation_, stochastic_), observation.walker, subgoal_);
 }
 

@@ -106,7 +106,7 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
     return torch::from_blob(const_cast<float*>(v.data()), shape, torch::kFloat32);
   };
   const torch::Tensor grids = from(r.grids, {n, 1, kGridSide, kGridSide});
-  const torch::Tensor scalars = from(r.scalars, {n, kScalarInputs});
+  const torch::Tensor scalars = from(r.scalars, {n, kScalarCount});
   const torch::Tensor pre_tanh = from(r.pre_tanh, {n, kActionDims});
   const torch::Tensor all_returns = from(returns, {n, 1});
   const torch::Tensor all_advantages = from(advantage_f, {n, 1});

@@ -22,6 +22,7 @@ std::string SacConfig::ToJson() const {
   // under --update reference.
   if (update != "reference") json["update"] = update;
   if (encoder != "separate") json["encoder"] = encoder;
+  if (max_alpha > 0.0) json["max_alpha"] = max_alpha;
   if (cql_weight > 0.0) {  // only then, so that SAC checkpoints of earlier versions still resume
     json["cql_weight"] = cql_weight;
     json["cql_samples"] = cql_samples;
@@ -50,6 +51,10 @@ void SacLearner::FinishUpdate(const torch::Tensor& critic_loss, const torch::Ten
   alpha_optimizer_->zero_grad();
   alpha_loss.backward();
   alpha_optimizer_->step();
+  if (config_.max_alpha > 0.0) {
+    torch::NoGradGuard no_grad;
+    log_alpha_.clamp_max_(std::log(config_.max_alpha));
+  }
   losses->critic = critic_loss.item<double>();
   losses->actor = actor_loss.item<double>();
   losses->alpha_loss = alpha_loss.item<double>();

@@ -18,6 +18,7 @@ struct PlannerObservation {
   WalkerState walker;
   const LocalMap* local_map = nullptr;
   int step = 0;
+  SubgoalAction previous_action;  // the last command's action (zero before the first step)
 };
 
 // What it commands: a target for the MPC cost and the N turning rates, plus the same command

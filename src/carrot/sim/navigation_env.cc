@@ -15,6 +15,7 @@ constexpr double kExactClearanceBelow = 1.0;  // m: clearances above this are on
 constexpr double kPositionScale = 10.0;   // m: the obstacle area is 10 x 10 m
 constexpr double kVelocityScale = 1.0;    // m/s: walking speeds stay below 1 m/s
 constexpr double kGoalDistanceScale = 15.0;  // m: the area's diagonal is 14.1 m
+constexpr double kTurnRateScale = 0.5;       // rad/s: the LMPC turns at most pi/16 per 0.4 s step (0.49 rad/s)
 
 }  // namespace
 
@@ -29,7 +30,7 @@ void SetWalkerState(const WalkerState& state, FootstepInput* input) {
 
 const std::array<const char*, kScalarCount>& ScalarNames() {
   static const std::array<const char*, kScalarCount> names = {
-      "p_x", "p_y", "v_x", "v_y", "theta", "i_l", "d_g", "dtheta_g", "d_o", "G_x", "G_y"};
+      "p_x", "p_y", "v_x", "v_y", "theta", "i_l", "d_g", "dtheta_g", "d_o", "G_x", "G_y", "omega", "d_c_prev", "phi_c_prev"};
   return names;
 }
 
@@ -47,6 +48,10 @@ std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScal
   out[kObstacleDistance] = static_cast<float>(s[kObstacleDistance] / grid.obstacle_distance_cap);
   out[kGoalX] = static_cast<float>(s[kGoalX] / kPositionScale);
   out[kGoalY] = static_cast<float>(s[kGoalY] / kPositionScale);
+  out[kTurnRate] = static_cast<float>(s[kTurnRate] / kTurnRateScale);
+  const Eigen::Vector2d previous = NormaliseAction({s[kPreviousDistance], s[kPreviousDirection]}, RewardParams{});
+  out[kPreviousDistance] = static_cast<float>(previous.x());
+  out[kPreviousDirection] = static_cast<float>(previous.y());
   return out;
 }
 
@@ -83,10 +88,11 @@ const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed)
 void NavigationEnv::Observe() {
   const WalkerState& state = walker_.state();
   ComputeLocalMap(scenario_.obstacles, state.com.position, state.heading, grid_, &local_map_);
-  FillObservation(scenario_, state, local_map_, &observation_);
+  FillObservation(scenario_, state, local_map_, first_step_ ? SubgoalAction{} : previous_action_, &observation_);
 }
 
-void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map, Observation* out) {
+void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map,
+                     const SubgoalAction& previous_action, Observation* out) {
   out->grid = map.grid;
   const Eigen::Vector2d to_goal = scenario.goal - state.com.position;
   auto& s = out->scalars;
@@ -101,10 +107,14 @@ void FillObservation(const Scenario& scenario, const WalkerState& state, const L
   s[kObstacleDistance] = map.nearest_obstacle_distance;
   s[kGoalX] = scenario.goal.x();
   s[kGoalY] = scenario.goal.y();
+  s[kTurnRate] = state.turn_rate;
+  s[kPreviousDistance] = previous_action.distance;
+  s[kPreviousDirection] = previous_action.direction;
 }
 
 PlannerObservation NavigationEnv::planner_observation() const {
-  return PlannerObservation{&scenario_, walker_.state(), &local_map_, result_.steps};
+  return PlannerObservation{&scenario_, walker_.state(), &local_map_, result_.steps,
+                            first_step_ ? SubgoalAction{} : previous_action_};
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {

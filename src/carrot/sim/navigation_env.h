@@ -42,8 +42,16 @@ enum ScalarIndex : int {
   kObstacleDistance,    // d_o, m (capped at 4.5 m)
   kGoalX,               // G_x, m
   kGoalY,               // G_y, m
+  // Observation version 2 (docs/mdp.md): what the robot itself knows about its last command and
+  // its turning, so that the smoothness reward r_s (which compares a[t] with a[t-1]) is a
+  // function of the observed state and the policy can damp its own turning.
+  kTurnRate,            // omega of the step in progress, rad/s (a yaw-rate gyro)
+  kPreviousDistance,    // d_c of the last command, m (0 before the first step)
+  kPreviousDirection,   // phi_c of the last command, rad (0 before the first step)
   kScalarCount
 };
+// Version 1 observed the first 11 scalars (kGoalY and before): networks trained on it read only those.
+inline constexpr int kScalarCountV1 = kGoalY + 1;
 const std::array<const char*, kScalarCount>& ScalarNames();
 
 struct Observation {
@@ -52,7 +60,8 @@ struct Observation {
 };
 
 // Network inputs (documented in docs/mdp.md): positions and goal / 10 m, velocities / 1 m/s,
-// angles / pi, i_l as is, d_g / 15 m, d_o / 4.5 m. Grid cells stay 0/1.
+// angles / pi, i_l as is, d_g / 15 m, d_o / 4.5 m; omega / 0.5 rad/s, the last command as the
+// action is normalised (2 d_c / 3 - 1, phi_c / (pi / 4)). Grid cells stay 0/1.
 std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScalarCount>& scalars);
 inline std::array<float, kScalarCount> NormalisedScalars(const Observation& observation) {
   return NormalisedScalars(observation.scalars);
@@ -61,8 +70,10 @@ inline std::array<float, kScalarCount> NormalisedScalars(const Observation& obse
 // The walker-state fields of a footstep controller's input (everything but target, turns, obstacles).
 void SetWalkerState(const WalkerState& state, FootstepInput* input);
 
-// The observation of `state` in `scenario`, given its already computed local map.
-void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map, Observation* out);
+// The observation of `state` in `scenario`, given its already computed local map and the last
+// command's action (zero before the first step).
+void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map,
+                     const SubgoalAction& previous_action, Observation* out);
 
 struct PathSample {
   double time = 0.0;

@@ -96,6 +96,94 @@ Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params) {
   }
 }
 
+const std::vector<std::string>& StressFamilies() {
+  static const std::vector<std::string> families = {"dense", "behind", "gap", "large", "trap", "corridor"};
+  return families;
+}
+
+namespace {
+
+// A rectangle of `length` x `width` centred at `center`, its length along `direction`.
+Obstacle Wall(const Eigen::Vector2d& center, const Eigen::Vector2d& direction, double length, double width) {
+  const Eigen::Vector2d along = direction.normalized() * (length / 2);
+  const Eigen::Vector2d across = Eigen::Vector2d(-direction.y(), direction.x()).normalized() * (width / 2);
+  const std::array<Eigen::Vector2d, 4> corners = {Eigen::Vector2d(center - along - across), Eigen::Vector2d(center + along - across),
+                                                  Eigen::Vector2d(center + along + across), Eigen::Vector2d(center - along + across)};
+  Polygon polygon;
+  for (const Eigen::Vector2d& corner : corners) polygon.vertices.emplace_back(Round3(corner.x()), Round3(corner.y()));
+  return Obstacle::MakePolygon(polygon).value();
+}
+
+// One draw of a stress family (SuiteKind::kStress); it may block the way (the caller checks).
+Scenario DrawStressScenario(const std::string& family, DeterministicRng& rng, const GeneratorParams& params) {
+  Scenario scenario;
+  scenario.start = Eigen::Vector2d::Zero();
+  const double bearing = rng.Uniform(0.0, kPi / 2);  // toward the obstacle area's quadrant
+  const double distance = rng.Uniform(8.0, 11.0);
+  scenario.goal = {Round3(distance * std::cos(bearing)), Round3(distance * std::sin(bearing))};
+  const Eigen::Vector2d way = scenario.goal.normalized(), side(-way.y(), way.x());
+  auto random_obstacles = [&](int count) {
+    for (int i = 0; i < count; ++i) scenario.obstacles.push_back(RandomObstacle(rng, params));
+  };
+  if (family == "dense") {
+    random_obstacles(rng.UniformInt(10, 14));
+  } else if (family == "behind") {
+    random_obstacles(6);
+    const double turn = (rng.UniformInt(0, 1) ? 1.0 : -1.0) * rng.Uniform(kPi / 2, kPi);
+    scenario.start_heading = Round3(WrapAngle(bearing + turn));
+  } else if (family == "gap") {
+    const double at = rng.Uniform(0.4, 0.6) * distance, gap = rng.Uniform(1.2, 1.6), offset = rng.Uniform(-2.0, 2.0);
+    const Eigen::Vector2d middle = at * way + offset * side;
+    const double half = 3.5;  // the wall spans 7 m, centred on the straight line
+    const double left = half - offset - gap / 2, right = half + offset - gap / 2;
+    if (left > 0.1) scenario.obstacles.push_back(Wall(middle + (gap / 2 + left / 2) * side, side, left, 0.3));
+    if (right > 0.1) scenario.obstacles.push_back(Wall(middle - (gap / 2 + right / 2) * side, side, right, 0.3));
+    random_obstacles(rng.UniformInt(0, 2));
+  } else if (family == "large") {
+    const int count = rng.UniformInt(2, 3);
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Vector2d center = rng.Uniform(0.3, 0.7) * distance * way + rng.Uniform(-1.5, 1.5) * side;
+      scenario.obstacles.push_back(
+          Obstacle::MakeCircle({{Round3(center.x()), Round3(center.y())}, Round3(rng.Uniform(1.4, 2.2))}).value());
+    }
+  } else if (family == "trap") {
+    const double width = rng.Uniform(2.6, 3.4), depth = rng.Uniform(1.8, 2.6);
+    const Eigen::Vector2d back = rng.Uniform(0.5, 0.65) * distance * way + rng.Uniform(-0.5, 0.5) * side;
+    scenario.obstacles.push_back(Wall(back, side, width + 0.3, 0.3));  // the U's bottom, across the way
+    for (double s : {-1.0, 1.0})  // its arms, reaching back toward the start
+      scenario.obstacles.push_back(Wall(back + s * (width / 2) * side - (depth / 2) * way, way, depth, 0.3));
+    random_obstacles(rng.UniformInt(0, 2));
+  } else {  // corridor
+    const double width = rng.Uniform(1.3, 1.8), length = 5.0;
+    const Eigen::Vector2d middle = rng.Uniform(0.4, 0.55) * distance * way + rng.Uniform(-0.6, 0.6) * side;
+    for (double s : {-1.0, 1.0}) scenario.obstacles.push_back(Wall(middle + s * (width / 2 + 0.15) * side, way, length, 0.3));
+    // Blocks beside the corridor's mouths, so that walking round it is the longer way.
+    for (double s : {-1.0, 1.0})
+      scenario.obstacles.push_back(Wall(middle + s * (width / 2 + 0.3 + 1.5) * side, side, 3.0, 0.3));
+  }
+  return scenario;
+}
+
+}  // namespace
+
+Scenario GenerateStressScenario(const std::string& name, const std::string& family, uint64_t seed,
+                                const GeneratorParams& params) {
+  DeterministicRng rng(seed);
+  for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
+    Scenario scenario = DrawStressScenario(family, rng, params);
+    scenario.name = name;
+    bool clear = true;
+    for (const auto& obstacle : scenario.obstacles)
+      clear = clear && obstacle.SignedDistance(scenario.start) >= params.endpoint_clearance &&
+              obstacle.SignedDistance(scenario.goal) >= params.endpoint_clearance;
+    if (clear && HasCollisionFreePath(scenario, params)) return scenario;
+  }
+  Scenario empty;  // never with the defaults (tested)
+  empty.name = name;
+  empty.goal = {params.area_max, params.area_max};
+  return empty;
+}
+
 Scenario GenerateScenario(const std::string& name, int obstacle_count, const std::optional<Eigen::Vector2d>& goal,
                           uint64_t seed, const GeneratorParams& params) {
   DeterministicRng rng(seed);
@@ -146,10 +234,18 @@ std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const Generat
         suite.push_back(GenerateScenario(name, count, std::nullopt, MixSeed(seed, index), params));
       }
     }
-  } else {
+  } else if (kind == SuiteKind::kUnseen) {
     for (int index = 0; index < 25; ++index) {
       std::snprintf(name, sizeof(name), "unseen-%02d", index);
       suite.push_back(GenerateScenario(name, 8, Eigen::Vector2d(10.0, 10.0), MixSeed(seed, index), params));
+    }
+  } else {
+    int index = 0;
+    for (const auto& family : StressFamilies()) {
+      for (int i = 0; i < 5; ++i, ++index) {
+        std::snprintf(name, sizeof(name), "stress-%s-%d", family.c_str(), i);
+        suite.push_back(GenerateStressScenario(name, family, MixSeed(seed, index), params));
+      }
     }
   }
   return suite;
@@ -158,6 +254,7 @@ std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const Generat
 std::optional<std::vector<Scenario>> EmbeddedSuite(const std::string& name) {
   if (name == "train") return GenerateSuite(SuiteKind::kTrain, kTrainSeed);
   if (name == "unseen") return GenerateSuite(SuiteKind::kUnseen, kUnseenSeed);
+  if (name == "stress") return GenerateSuite(SuiteKind::kStress, kStressSeed);
   return std::nullopt;
 }
 

@@ -53,10 +53,14 @@ struct GeneratorParams {
   int max_attempts = 1000;               // redraws per scenario before giving up
 };
 
-enum class SuiteKind { kTrain, kUnseen };
+enum class SuiteKind { kTrain, kUnseen, kStress };
 
 inline constexpr uint64_t kTrainSeed = 20250101;   // default seed of the embedded train suite
 inline constexpr uint64_t kUnseenSeed = 20250202;  // default seed of the embedded unseen suite
+inline constexpr uint64_t kStressSeed = 20261216;  // default seed of the embedded stress suite
+
+// The families of the stress suite, 5 scenarios each, in this order (names stress-<family>-<i>).
+const std::vector<std::string>& StressFamilies();
 
 // One random obstacle of a random type (circle, ellipse, polygon), centred in the area.
 Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params);
@@ -65,11 +69,20 @@ Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params);
 Scenario GenerateScenario(const std::string& name, int obstacle_count, const std::optional<Eigen::Vector2d>& goal,
                           uint64_t seed, const GeneratorParams& params = {});
 
+// One scenario of a stress family (StressFamilies), path-checked like GenerateScenario.
+Scenario GenerateStressScenario(const std::string& name, const std::string& family, uint64_t seed,
+                                const GeneratorParams& params = {});
+
 // train: 50 scenarios (10 each with 0, 1, 2, 6, 8 obstacles, random goals);
-// unseen: 25 scenarios with 8 obstacles and goal (10, 10).
+// unseen: 25 scenarios with 8 obstacles and goal (10, 10);
+// stress: 30 scenarios of families in neither (StressFamilies): dense (10-14 random obstacles),
+// behind (the goal behind or beside the start heading, 6 obstacles), gap (a 7 m wall across the
+// way with one 1.2-1.6 m gap), large (2-3 discs of radius 1.4-2.2 m near the straight line), trap
+// (a U open toward the start, the goal behind it) and corridor (two 5 m walls 1.3-1.8 m apart on
+// the way, the goal beyond). Every scenario passes the path check.
 std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const GeneratorParams& params = {});
 
-// "train" / "unseen" with their default seeds; nullopt for any other name.
+// "train" / "unseen" / "stress" with their default seeds; nullopt for any other name.
 std::optional<std::vector<Scenario>> EmbeddedSuite(const std::string& name);
 
 // True when a grid search finds a path from start to goal whose cells all keep `inflation`

@@ -174,7 +174,7 @@ StatusOr<std::vector<Scenario>> LoadSuite(const std::string& name_or_path) {
     return all;
   }
   if (std::filesystem::exists(path, error)) return LoadScenarioFile(path);
-  return Status::Error(name_or_path + ": no such suite (use train, unseen, a scenario file or a folder)");
+  return Status::Error(name_or_path + ": no such suite (use train, unseen, stress, a scenario file or a folder)");
 }
 
 std::string ScenarioToYaml(const Scenario& scenario) {
