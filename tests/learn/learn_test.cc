@@ -164,11 +164,9 @@ TEST(Cql, ConservativeGapOnAConstructedBatch) {
   EXPECT_NEAR(learn::ConservativeGap(proposal, data, 0.01).item<double>(), 0.5 + 0.01 * std::log(3.0) / 2, 1e-3);
 }
 
-TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
-  // Every transition of the batch takes the action (0.5, 0.5). After the same updates, CQL's
-  // critic must rank an action the data never took far below the data's action; SAC's need not.
-  torch::manual_seed(3);
-  const int64_t n = 32;
+// n transitions that all take the action (0.5, 0.5), reward 1, on an empty grid.
+learn::Batch ConstantActionBatch(int64_t n, uint64_t seed) {
+  torch::manual_seed(seed);
   learn::Batch batch;
   batch.grid = torch::zeros({n, 1, learn::kGridSide, learn::kGridSide});
   batch.next_grid = batch.grid.clone();
@@ -177,12 +175,26 @@ TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
   batch.action = torch::full({n, 2}, 0.5f);
   batch.reward = torch::ones({n, 1});
   batch.not_done = torch::ones({n, 1});
+  return batch;
+}
+
+// Small networks, so the CQL tests run many updates quickly.
+learn::SacConfig SmallCqlConfig() {
+  learn::SacConfig config;
+  config.network.channels = {2, 4, 4};
+  config.network.encoder_hidden = 32;
+  config.network.features = 32;
+  config.network.hidden = {64, 64, 32};
+  return config;
+}
+
+TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
+  // Every transition of the batch takes the action (0.5, 0.5). After the same updates, CQL's
+  // critic must rank an action the data never took far below the data's action; SAC's need not.
+  const int64_t n = 32;
+  const learn::Batch batch = ConstantActionBatch(n, 3);
   auto gap_after_training = [&](double weight) {
-    learn::SacConfig config;
-    config.network.channels = {2, 4, 4};
-    config.network.encoder_hidden = 32;
-    config.network.features = 32;
-    config.network.hidden = {64, 64, 32};
+    learn::SacConfig config = SmallCqlConfig();
     config.cql_weight = weight;
     learn::SacAgent agent(config, 7);
     double conservative = 0.0;
@@ -203,22 +215,9 @@ TEST(Cql, QOfActionsOutsideTheDataIsPushedDown) {
 
 TEST(Cql, TheTemperatureStaysBelowItsBoundOnABatchThatPushesItUp) {
   // An entropy target no policy can reach makes every temperature step go up.
-  torch::manual_seed(4);
-  const int64_t n = 32;
-  learn::Batch batch;
-  batch.grid = torch::zeros({n, 1, learn::kGridSide, learn::kGridSide});
-  batch.next_grid = batch.grid.clone();
-  batch.scalars = torch::rand({n, kScalarCount});
-  batch.next_scalars = batch.scalars.clone();
-  batch.action = torch::full({n, 2}, 0.5f);
-  batch.reward = torch::ones({n, 1});
-  batch.not_done = torch::ones({n, 1});
+  const learn::Batch batch = ConstantActionBatch(32, 4);
   auto alpha_after = [&](double max_alpha) {
-    learn::SacConfig config;
-    config.network.channels = {2, 4, 4};
-    config.network.encoder_hidden = 32;
-    config.network.features = 32;
-    config.network.hidden = {64, 64, 32};
+    learn::SacConfig config = SmallCqlConfig();
     config.cql_weight = 5.0;
     config.target_entropy = 10.0;
     config.alpha_lr = 0.1;
