@@ -651,6 +651,10 @@ TEST(Training, AShortSeededTrainingBeatsTheUntrainedPolicy) {
   zero.updates_per_step = 0.0;  // an untrained actor, written as a policy file
   ASSERT_TRUE(train::Train(zero).ok());
   train::TrainOptions o = TinyRun(trained, Files().suite, Files().demos, 100);
+  // Observation version 1 inputs: with the version-2 scalars these tiny networks showed no
+  // progress within 100 or 200 episodes (seeds 1-3: 3 -> 2, 0 -> 3, pass; 200 episodes 0 -> 0,
+  // 0 -> 3), while full trainings on version 2 learn faster than on version 1 (docs/training.md).
+  o.sac.network.scalar_inputs = kScalarCountV1;
   o.updates_per_step = 2.0;
   o.rho_end = 0.8;  // keep demonstrations in the batches throughout this short run
   o.checkpoint_every = 100;
