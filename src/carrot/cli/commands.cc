@@ -77,12 +77,15 @@ void AddScenariosCommand(CLI::App& app) {
   auto suite = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto seed = std::make_shared<uint64_t>(0);
-  command->add_option("--suite", *suite, "train (50 scenarios) or unseen (25)")->required()->check(CLI::IsMember({"train", "unseen"}));
+  command->add_option("--suite", *suite, "train (50 scenarios), unseen (25) or stress (30)")
+      ->required()
+      ->check(CLI::IsMember({"train", "unseen", "stress"}));
   command->add_option("--seed", *seed, "generator seed (default: the suite's fixed seed)");
   command->add_option("--out", *out, "output folder")->required();
   command->callback([=]() {
-    const SuiteKind kind = *suite == "train" ? SuiteKind::kTrain : SuiteKind::kUnseen;
-    const uint64_t used_seed = *seed ? *seed : (kind == SuiteKind::kTrain ? kTrainSeed : kUnseenSeed);
+    const SuiteKind kind = *suite == "train" ? SuiteKind::kTrain : *suite == "unseen" ? SuiteKind::kUnseen : SuiteKind::kStress;
+    const uint64_t default_seed = kind == SuiteKind::kTrain ? kTrainSeed : kind == SuiteKind::kUnseen ? kUnseenSeed : kStressSeed;
+    const uint64_t used_seed = *seed ? *seed : default_seed;
     const auto scenarios = GenerateSuite(kind, used_seed);
     const Status written = WriteSuite(scenarios, *out);
     if (!written.ok()) Fail(written.message());

@@ -74,8 +74,8 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "--async: earned updates that may wait before the env blocks (default 4)")
       ->check(CLI::Range(0, 1000));
   command->add_flag("--quiet", o->quiet, "no progress lines");
-  auto max_alpha = std::make_shared<double>(1.0);
-  command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 1; 0: none)")
+  auto max_alpha = std::make_shared<double>(0.1);
+  command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 0.1, its start; 0: none)")
       ->check(CLI::NonNegativeNumber);
   command->callback([o, random_steps, cql_weight, max_alpha]() {
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);

@@ -31,8 +31,8 @@ struct SacConfig {
   double target_entropy = -0.5;   // SPEC 10, of the normalised 2-D action
   double initial_alpha = 0.1;     // ours
   // Upper bound of the learned temperature; 0: unbounded (SAC as published). The committed CQL
-  // run without a bound drove alpha from 0.1 to 774 and its critics to -8 000 (docs/training.md),
-  // so --algo cql bounds it at 1, the scale of one step's reward (ours).
+  // run without a bound drove alpha from 0.1 to 836 and its critics to -11 500 (docs/training.md),
+  // so --algo cql bounds it at its initial 0.1 (ours).
   double max_alpha = 0.0;
   // Conservative Q-learning (CQL(H), Kumar et al. 2020) on top of SAC: 0 is plain SAC. The
   // critics also minimise cql_weight * (T logsumexp(Q(s, a~mu) / T) - Q(s, a_data)), with
