@@ -21,6 +21,18 @@ nlohmann::json TermsJson(const RewardTerms& t, bool with_terminal) {
   return json;
 }
 
+// The inverse of TermsJson; absent fields read as 0.
+RewardTerms TermsFromJson(const nlohmann::json& json) {
+  RewardTerms t;
+  t.goal = json.value("goal", 0.0);
+  t.heading = json.value("heading", 0.0);
+  t.action = json.value("action", 0.0);
+  t.velocity = json.value("velocity", 0.0);
+  t.obstacle = json.value("obstacle", 0.0);
+  t.terminal = json.value("terminal", 0.0);
+  return t;
+}
+
 }  // namespace
 
 std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes, bool pretty) {
@@ -132,13 +144,7 @@ StatusOr<std::vector<EpisodeResult>> ParseRunJson(const std::string& text, const
       // Diagnostics: absent from runs written before they existed (then zero).
       EpisodeDiagnostics& d = e.diagnostics;
       if (item.contains("reward_terms")) {
-        const auto& t = item["reward_terms"];
-        d.term_sums.goal = t.value("goal", 0.0);
-        d.term_sums.heading = t.value("heading", 0.0);
-        d.term_sums.action = t.value("action", 0.0);
-        d.term_sums.velocity = t.value("velocity", 0.0);
-        d.term_sums.obstacle = t.value("obstacle", 0.0);
-        d.term_sums.terminal = t.value("terminal", 0.0);
+        d.term_sums = TermsFromJson(item["reward_terms"]);
         d.term_sums.total = e.reward;
       }
       d.discounted_return = item.value("discounted_return", 0.0);

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "carrot/learn/max_pool.h"
+#include "carrot/sim/navigation_env.h"
 
 namespace carrot::learn {
 
@@ -15,7 +16,7 @@ std::string NetworkConfig::ToJson() const {
   json["hidden"] = hidden;
   json["log_std_min"] = log_std_min;
   json["log_std_max"] = log_std_max;
-  if (scalar_inputs != 11) json["scalar_inputs"] = scalar_inputs;  // absent: observation version 1
+  if (scalar_inputs != kScalarCountV1) json["scalar_inputs"] = scalar_inputs;  // absent: observation version 1
   return json.dump();
 }
 
