@@ -15,6 +15,11 @@ endif()
 
 option(CARROT_BUILD_TESTS "Build the unit tests" ON)
 option(CARROT_BUILD_BENCH "Build the Google Benchmark binary" ON)
+option(CARROT_BUILD_PYTHON "Build the Python module (build/python/carrot)" ON)
+if(CARROT_BUILD_PYTHON)
+  # The static libraries are linked into the Python extension too.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -35,6 +40,9 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 add_compile_options(-Wall -Wextra)
 
 add_subdirectory(src)
+if(CARROT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(CARROT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -22,6 +22,9 @@ PACKAGES=(
   python3-matplotlib       # figures (scripts/carrot_plot.py, compiled into carrot)
   python3-pil              # GIF animations of MuJoCo frames (carrot plot frames DIR --out F.gif)
   python3-markdown         # tables of report.html
+  pybind11-dev python3-dev python3-numpy  # the Python module (docs/python.md)
+  python3-yaml             # scenario dicts from Python
+  python3-torch python3-onnx  # carrot export (TorchScript check, ONNX exporter and checker)
 )
 
 missing=()

@@ -74,7 +74,8 @@ add_library(carrot_learn STATIC
   carrot/learn/sac.cc
   carrot/learn/sac_fast.cc
   carrot/learn/ppo.cc
-  carrot/learn/policy.cc)
+  carrot/learn/policy.cc
+  carrot/learn/policy_export.cc)
 target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # LibTorch's headers trip GCC 12's -Wextra in many places.
 target_compile_options(carrot_learn PRIVATE -Wno-unused-parameter)
@@ -139,5 +140,6 @@ add_executable(carrot
   carrot/cli/commands.cc
   carrot/cli/collect_command.cc
   carrot/cli/train_command.cc
-  carrot/cli/gait_command.cc)
+  carrot/cli/gait_command.cc
+  carrot/cli/export_command.cc)
 target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval carrot_data carrot_train CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

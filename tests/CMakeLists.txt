@@ -27,3 +27,16 @@ target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test carrot)
 carrot_test(body_test body/mujoco_walker_test.cc body/walker_config_test.cc)
 target_link_libraries(body_test PRIVATE ${LODEPNG_LIBRARY})
+
+if(CARROT_BUILD_PYTHON)
+  # The Python package with Debian's interpreter, run from outside the repository root
+  # (docs/python.md). One ctest entry per unittest case class, so ctest -j spreads them.
+  foreach(case test_env.ResetAndStep test_env.ScenariosAndErrors test_env.Spaces
+               test_vector_and_planners.VectorEnvAutoreset test_vector_and_planners.PlannersAndPolicies
+               test_export.TorchScriptExport test_export.OnnxExport)
+    add_test(NAME Python.${case} COMMAND ${CARROT_PYTHON_EXECUTABLE} -m unittest -v ${case}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.${case} PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CARROT_BINARY=$<TARGET_FILE:carrot>")
+  endforeach()
+endif()

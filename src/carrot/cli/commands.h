@@ -13,5 +13,6 @@ void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app, int argc, char** argv);
 void AddPlotCommand(CLI::App& app);
 void AddGaitCheckCommand(CLI::App& app);
+void AddExportCommand(CLI::App& app);
 
 }  // namespace carrot::cli

@@ -1,6 +1,9 @@
 #include "carrot/cli/common.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 
 #include "carrot/body/walker_config.h"
 
@@ -52,6 +55,13 @@ MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker) {
 void AppendWalkerArguments(const WalkerOptions& walker, std::vector<std::string>* argv) {
   if (!walker.model.empty()) argv->insert(argv->end(), {"--model", walker.model});
   if (!walker.config.empty()) argv->insert(argv->end(), {"--walker-config", walker.config});
+}
+
+std::string PythonInterpreter() {
+  if (const char* chosen = std::getenv("CARROT_PYTHON"); chosen && *chosen) return chosen;
+  // Debian's interpreter has python3-matplotlib and python3-torch; a python3 earlier on PATH may not.
+  if (access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  return "python3";
 }
 
 }  // namespace carrot::cli

@@ -29,4 +29,7 @@ MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker);
 // The same options again, for a `carrot run` started by another command.
 void AppendWalkerArguments(const WalkerOptions& walker, std::vector<std::string>* argv);
 
+// The Python for plots and ONNX export: $CARROT_PYTHON, else Debian's /usr/bin/python3, else python3.
+std::string PythonInterpreter();
+
 }  // namespace carrot::cli

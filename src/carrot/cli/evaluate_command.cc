@@ -81,13 +81,6 @@ bool ParseProgress(const std::string& line, int* done, bool* success) {
   return true;
 }
 
-std::string PythonInterpreter() {
-  if (const char* chosen = std::getenv("CARROT_PYTHON"); chosen && *chosen) return chosen;
-  // Debian's interpreter has python3-matplotlib; a python3 earlier on PATH may not.
-  if (access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
-  return "python3";
-}
-
 // Reads a finished run's JSON into `result` (episodes and summary); refuses a file that does not
 // hold exactly `total` episodes.
 Status LoadRunFile(const fs::path& run_file, int total, MethodResult* result) {

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   carrot::cli::AddPlotCommand(app);
   carrot::cli::AddBenchCommand(app);
   carrot::cli::AddGaitCheckCommand(app);
+  carrot::cli::AddExportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -6,16 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "carrot/learn/networks.h"
+#include "carrot/learn/policy_impl.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/squashed_gaussian.h"
 
 namespace carrot::learn {
-
-struct Policy::Impl {
-  Actor actor{nullptr};
-  std::string metadata;
-  at::Generator generator = at::detail::createCPUGenerator(1);
-};
 
 Policy::Policy(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Policy::~Policy() = default;
@@ -56,6 +51,7 @@ StatusOr<std::unique_ptr<Policy>> Policy::Load(const std::filesystem::path& path
     }
     const NetworkConfig config = NetworkConfigFromJson(nlohmann::json::parse(network.toStringRef()));
     if (archive.try_read("metadata", metadata) && metadata.isString()) impl->metadata = metadata.toStringRef();
+    impl->config = config;
     impl->actor = Actor(config);
     torch::serialize::InputArchive actor;
     archive.read("actor", actor);

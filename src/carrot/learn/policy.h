@@ -27,7 +27,8 @@ class Policy {
   // Provenance stored in the file (algorithm, episodes, carrot version, ...), as JSON.
   const std::string& metadata() const;
 
-  struct Impl;
+  struct Impl;  // learn/policy_impl.h
+  const Impl& impl() const { return *impl_; }
 
  private:
   explicit Policy(std::unique_ptr<Impl> impl);

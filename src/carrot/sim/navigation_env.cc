@@ -1,5 +1,7 @@
 #include "carrot/sim/navigation_env.h"
 
+#include "carrot/sim/scalar_scaling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -53,6 +55,26 @@ std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScal
   out[kPreviousDistance] = static_cast<float>(previous.x());
   out[kPreviousDirection] = static_cast<float>(previous.y());
   return out;
+}
+
+const ScalarScaling& NetworkScalarScaling() {
+  static const ScalarScaling scaling = [] {
+    const OccupancyGridParams grid;
+    const RewardParams bounds;
+    ScalarScaling s;
+    s.scale.fill(1.0);
+    s.scale[kPositionX] = s.scale[kPositionY] = s.scale[kGoalX] = s.scale[kGoalY] = kPositionScale;
+    s.scale[kVelocityX] = s.scale[kVelocityY] = kVelocityScale;
+    s.scale[kHeading] = s.scale[kGoalBearing] = kPi;
+    s.scale[kGoalDistance] = kGoalDistanceScale;
+    s.scale[kObstacleDistance] = grid.obstacle_distance_cap;
+    s.scale[kTurnRate] = kTurnRateScale;
+    // NormaliseAction: 2 d_c / d_max - 1 and phi_c / phi_max.
+    s.offset[kPreviousDistance] = s.scale[kPreviousDistance] = 0.5 * bounds.max_subgoal_distance;
+    s.scale[kPreviousDirection] = bounds.max_subgoal_direction;
+    return s;
+  }();
+  return scaling;
 }
 
 NavigationEnv::NavigationEnv(FootstepController& controller, Walker& walker, const EpisodeParams& episode,
