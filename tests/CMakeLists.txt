@@ -40,3 +40,19 @@ if(CARROT_BUILD_PYTHON)
                          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CARROT_BINARY=$<TARGET_FILE:carrot>")
   endforeach()
 endif()
+
+if(CARROT_BUILD_PYTHON)
+  # The examples and the Python bench stay runnable (short budgets; the figures are in docs/python.md).
+  add_test(NAME Python.example_train_ppo
+           COMMAND ${CARROT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/train_ppo.py --steps 2048)
+  add_test(NAME Python.example_evaluate_policy
+           COMMAND ${CARROT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/evaluate_policy.py --suite unseen
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/example_episode.png)
+  add_test(NAME Python.bench_env_steps
+           COMMAND ${CARROT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_env_bench.py --steps 200 --vector-steps 20)
+  set_tests_properties(Python.example_train_ppo Python.example_evaluate_policy Python.bench_env_steps PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  set_tests_properties(Python.example_train_ppo PROPERTIES PASS_REGULAR_EXPRESSION "done: 2048 env steps")
+  set_tests_properties(Python.example_evaluate_policy PROPERTIES PASS_REGULAR_EXPRESSION "successes.*wrote")
+  set_tests_properties(Python.bench_env_steps PROPERTIES PASS_REGULAR_EXPRESSION "VectorEnv\\(8\\) C\\+\\+")
+endif()

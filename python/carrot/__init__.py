@@ -208,12 +208,21 @@ def load_policy(name_or_path="sac-demo"):
     return Policy(name_or_path)
 
 
-Planner = _carrot.Planner
+class Planner:
+    """A subgoal planner (lmpc, rrt-lmpc, nmpc, policy) that commands a NavigationEnv."""
+
+    def __init__(self, name, policy=None, stochastic=False):
+        self._planner = _carrot.Planner(name, "" if policy is None else str(policy), stochastic)
+        self.name = name
+
+    def plan(self, env):
+        """The Command for env's current step (restarting the planner at each new episode)."""
+        return self._planner.plan(env._env)
 
 
 def make_planner(name, policy=None, stochastic=False):
     """lmpc, rrt-lmpc, nmpc or policy; plan(env) returns a Command for env.step."""
-    return _carrot.Planner(name, "" if policy is None else str(policy), stochastic)
+    return Planner(name, policy, stochastic)
 
 
 def run(planner, suite="train", trials=1, seed=1, walker="lip", policy=None, stochastic=False, threads=0, **options):

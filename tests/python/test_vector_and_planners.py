@@ -61,7 +61,7 @@ def python_episode(planner_or_policy, scenario, max_steps=150):
         if isinstance(planner_or_policy, carrot.Policy):
             action = planner_or_policy.act(obs)
         else:
-            action = planner_or_policy.plan(env._env)
+            action = planner_or_policy.plan(env)
         obs, reward, terminated, truncated, info = env.step(action)
         total += reward
         if terminated or truncated:
