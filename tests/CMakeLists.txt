@@ -31,7 +31,7 @@ target_link_libraries(body_test PRIVATE ${LODEPNG_LIBRARY})
 if(CARROT_BUILD_PYTHON)
   # The Python package with Debian's interpreter, run from outside the repository root
   # (docs/python.md). One ctest entry per unittest case class, so ctest -j spreads them.
-  foreach(case test_env.ResetAndStep test_env.ScenariosAndErrors test_env.Spaces
+  foreach(case test_env.ResetAndStep test_env.FullBodyWalker test_env.ScenariosAndErrors test_env.Spaces
                test_vector_and_planners.VectorEnvAutoreset test_vector_and_planners.PlannersAndPolicies
                test_export.TorchScriptExport test_export.OnnxExport)
     add_test(NAME Python.${case} COMMAND ${CARROT_PYTHON_EXECUTABLE} -m unittest -v ${case}

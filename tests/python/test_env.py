@@ -88,6 +88,19 @@ class ResetAndStep(unittest.TestCase):
         self.assertGreater(red, 100)
 
 
+class FullBodyWalker(unittest.TestCase):
+    def test_the_mujoco_walker_steps_from_python(self):
+        env = carrot.NavigationEnv(suite="train", walker="mujoco", seed=1)
+        obs, _ = env.reset(options={"scenario": "train-05"})
+        for _ in range(5):
+            obs, reward, terminated, truncated, info = env.step((2.0, 0.0))
+        self.assertEqual(info["outcome"], "running")
+        self.assertGreater(info["mpc"]["solves"], 0)
+        s = dict(zip(carrot.SCALAR_NAMES, obs["scalars"]))
+        self.assertGreater(np.hypot(s["p_x"], s["p_y"]), 0.5)  # it walked
+        self.assertGreater(s["v_x"] ** 2 + s["v_y"] ** 2, 0.01)
+
+
 class ScenariosAndErrors(unittest.TestCase):
     def test_scenario_dicts_and_suites_round_trip(self):
         unseen = carrot.load_suite("unseen")

@@ -9,6 +9,7 @@ import numpy as np
 import torch
 
 import carrot
+import onnx_numpy
 
 CARROT = os.environ.get("CARROT_BINARY", "carrot")
 
@@ -93,6 +94,12 @@ class OnnxExport(unittest.TestCase):
             self.assertEqual(model.graph.input[1].type.tensor_type.shape.dim[0].dim_param, "B")
             self.assertTrue(os.path.exists(os.path.join(folder, "policy_contract.json")))
             self.assertEqual(sorted(os.listdir(folder)), ["policy_contract.json", "sac-demo.onnx"])  # no leftovers
+            # Its actions, with the graph run in NumPy (onnx_numpy.py: Debian has no ONNX runtime).
+            policy, grids, scalars = recorded_observations(1000)
+            exported = onnx_numpy.run(model, {"grid": grids.astype(np.float32), "scalars": scalars})[0]
+            expected = np.stack([policy.act({"grid": g, "scalars": s}) for g, s in zip(grids, scalars)])
+            self.assertEqual(exported.shape, (1000, 2))
+            self.assertLessEqual(np.abs(exported - expected).max(), 1e-5)
 
 
 if __name__ == "__main__":
