@@ -2,9 +2,9 @@
 // Demonstration datasets (SPEC 9): transitions (s, a, r, s', terminal, timeout) in HDF5 with
 // D4RL-style names. Layout (docs/dataset.md), N transitions:
 //   /observations/grid         uint8   [N, 64, 64]  occupancy grid (perception/occupancy_grid.h)
-//   /observations/scalars      float32 [N, 11]      raw SI scalars, order of sim/navigation_env.h
+//   /observations/scalars      float32 [N, 14]      raw SI scalars, order of sim/navigation_env.h (version 2)
 //   /next_observations/grid    uint8   [N, 64, 64]
-//   /next_observations/scalars float32 [N, 11]
+//   /next_observations/scalars float32 [N, 14]
 //   /actions                   float32 [N, 2]       (d_c m, phi_c rad)
 //   /rewards                   float32 [N]
 //   /terminals                 uint8   [N]          1: success, collision or fall (no bootstrap)
