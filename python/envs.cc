@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 
+#include "carrot/body/mujoco_walker.h"
 #include "carrot/world/scenario_io.h"
 
 namespace carrot::python {
@@ -203,7 +204,22 @@ double Env::StepLoop(const py::array_t<double, py::array::c_style | py::array::f
   return Seconds(start);
 }
 
-py::array_t<uint8_t> Env::Render(int pixels_per_metre) const {
+py::array_t<uint8_t> Env::Render(const std::string& view, int pixels_per_metre, int width, int height) {
+  if (!started()) throw py::value_error("render: call reset() first");
+  auto* body = dynamic_cast<MujocoWalker*>(parts_.walker.get());
+  const std::string chosen = !view.empty() ? view : body ? "frame" : "map";
+  if (chosen == "map") return RenderMap(pixels_per_metre);
+  if (chosen != "frame") throw py::value_error("render: view must be 'map' or 'frame', not '" + view + "'");
+  if (!body) throw py::value_error("render: view 'frame' needs walker='mujoco'");
+  const Scenario& scenario = env_->scenario();
+  auto frame = body->RenderFrame(scenario.obstacles, scenario.goal, config_.episode.goal_tolerance, width, height);
+  if (!frame.ok()) Raise(frame.status());
+  py::array_t<uint8_t> image({frame->height, frame->width, 3});
+  std::memcpy(image.mutable_data(), frame->rgb.data(), frame->rgb.size());
+  return image;
+}
+
+py::array_t<uint8_t> Env::RenderMap(int pixels_per_metre) const {
   const Scenario& scenario = env_->scenario();
   const WalkerState& walker = env_->walker_state();
   // The view: start, goal, obstacle centres, the path and the robot, with 1 m around them.

@@ -44,8 +44,9 @@ class Env {
   py::tuple Reset(std::optional<uint64_t> seed, const py::object& scenario);
   // (observation, reward, terminated, truncated, info) for an action (d_c, phi_c) or a Command.
   py::tuple Step(const py::object& action);
-  // Top-down RGB image of the scenario, the walked path and the robot, (H, W, 3) uint8.
-  py::array_t<uint8_t> Render(int pixels_per_metre) const;
+  // An RGB image (H, W, 3) uint8. view "map": top-down, the scenario, the walked path and the
+  // robot; "frame": the MuJoCo walker's camera (walker mujoco only); "" picks frame for mujoco.
+  py::array_t<uint8_t> Render(const std::string& view, int pixels_per_metre, int width, int height);
   // Steps `actions` (T, 2) without returning to Python, resetting after each episode end.
   // Returns the wall seconds (the baseline of the Python step benchmark).
   double StepLoop(const py::array_t<double, py::array::c_style | py::array::forcecast>& actions);
@@ -60,6 +61,7 @@ class Env {
  private:
   void StartEpisode(int scenario_index);
   int ScenarioIndex(const py::object& scenario);
+  py::array_t<uint8_t> RenderMap(int pixels_per_metre) const;
 
   EnvConfig config_;
   EnvParts parts_;

@@ -173,7 +173,8 @@ PYBIND11_MODULE(_carrot, m) {
            py::arg("source"), py::arg("walker"), py::arg("seed"), py::arg("options"))
       .def("reset", &Env::Reset, py::arg("seed") = py::none(), py::arg("scenario") = py::none())
       .def("step", &Env::Step, py::arg("action"))
-      .def("render", &Env::Render, py::arg("pixels_per_metre") = 40)
+      .def("render", &Env::Render, py::arg("view") = "", py::arg("pixels_per_metre") = 40, py::arg("width") = 640,
+           py::arg("height") = 480)
       .def("step_loop", &Env::StepLoop, py::arg("actions"))
       .def_property_readonly("scenario_names", [](const Env& e) {
         std::vector<std::string> names;

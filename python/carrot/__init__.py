@@ -145,9 +145,12 @@ class NavigationEnv:
         """action: (d_c, phi_c) (clipped to the bounds) or a carrot.Command from a Planner."""
         return self._env.step(action)
 
-    def render(self, pixels_per_metre=40):
-        """Top-down RGB image (H, W, 3) of the obstacles, goal, walked path and robot."""
-        return self._env.render(pixels_per_metre)
+    def render(self, view=None, pixels_per_metre=40, width=640, height=480):
+        """An RGB image (H, W, 3) uint8. view="map": top-down, the obstacles, goal, walked path and
+        robot (pixels_per_metre); view="frame": the MuJoCo biped from its tracking camera with the
+        scenario drawn in (width x height; walker="mujoco" only). Default: frame for the MuJoCo
+        walker, map for the LIP walker."""
+        return self._env.render(view or "", int(pixels_per_metre), int(width), int(height))
 
     def episode_result(self):
         """The episode so far as carrot run's JSON (outcome, steps, reward, solve counts, ...)."""

@@ -99,6 +99,14 @@ class FullBodyWalker(unittest.TestCase):
         s = dict(zip(carrot.SCALAR_NAMES, obs["scalars"]))
         self.assertGreater(np.hypot(s["p_x"], s["p_y"]), 0.5)  # it walked
         self.assertGreater(s["v_x"] ** 2 + s["v_y"] ** 2, 0.01)
+        # render(): the biped's camera by default, the top-down map on request.
+        frame = env.render()
+        self.assertEqual(frame.shape, (480, 640, 3))
+        self.assertGreater(frame.std(), 10.0)  # a scene, not a blank buffer
+        top_down = env.render(view="map")
+        self.assertGreater(np.all(top_down == [210, 50, 40], axis=2).sum(), 100)  # the robot's disc
+        with self.assertRaisesRegex(ValueError, "view"):
+            env.render(view="side")
 
 
 class ScenariosAndErrors(unittest.TestCase):

@@ -115,6 +115,7 @@ struct MujocoWalker::Impl {
   long physics_steps = 0;
   double physics_wall_s = 0.0;
   std::unique_ptr<OffscreenRenderer> renderer;
+  std::unique_ptr<OffscreenRenderer> snapshot;  // RenderFrame's, in memory
   double frame_period = 0.0;
   double next_frame = 0.0;
 
@@ -643,8 +644,11 @@ Status MujocoWalker::RecordFrames(const std::string& folder, double period, int 
   return Status::Ok();
 }
 
-void MujocoWalker::ShowInFrames(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal, double goal_radius) {
-  if (!impl_->renderer) return;
+namespace {
+
+// The scenario as decorations: obstacles as 1 m high solids, the goal as a green disc.
+std::vector<SceneMarker> ScenarioMarkers(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal,
+                                         double goal_radius) {
   constexpr double kHeight = 1.0;  // m, drawn height of an obstacle
   const std::array<float, 4> colour = {0.75f, 0.35f, 0.25f, 0.85f};
   std::vector<SceneMarker> markers;
@@ -690,7 +694,28 @@ void MujocoWalker::ShowInFrames(const std::vector<Obstacle>& obstacles, const Ei
       }
     }
   }
-  impl_->renderer->set_markers(std::move(markers));
+  return markers;
+}
+
+}  // namespace
+
+void MujocoWalker::ShowInFrames(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal, double goal_radius) {
+  if (impl_->renderer) impl_->renderer->set_markers(ScenarioMarkers(obstacles, goal, goal_radius));
+}
+
+StatusOr<MujocoWalker::Frame> MujocoWalker::RenderFrame(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal,
+                                                        double goal_radius, int width, int height) {
+  auto& snapshot = impl_->snapshot;
+  if (!snapshot || snapshot->width() != std::min(width, impl_->model->vis.global.offwidth) ||
+      snapshot->height() != std::min(height, impl_->model->vis.global.offheight)) {
+    auto made = OffscreenRenderer::Create(impl_->model, "", width, height);
+    if (!made.ok()) return made.status();
+    snapshot = std::move(made).value();
+  }
+  snapshot->set_markers(ScenarioMarkers(obstacles, goal, goal_radius));
+  const Status captured = snapshot->Capture(impl_->model, impl_->data, impl_->torso);
+  if (!captured.ok()) return captured;
+  return Frame{snapshot->width(), snapshot->height(), snapshot->last_frame()};
 }
 
 int MujocoWalker::frames_written() const { return impl_->renderer ? impl_->renderer->frames() : 0; }

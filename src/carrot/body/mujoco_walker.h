@@ -111,6 +111,14 @@ class MujocoWalker final : public Walker {
   // floor): obstacles as 1 m high solids, the goal as a green disc of the goal tolerance's
   // radius. The planned footstep of the step in progress is always drawn, as an orange sole.
   void ShowInFrames(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal, double goal_radius);
+  // One frame of the current state from the same camera, drawn with the same scenario
+  // decorations, into memory (for Python's render()). The renderer is made on the first call.
+  struct Frame {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;  // rows top-down
+  };
+  StatusOr<Frame> RenderFrame(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& goal, double goal_radius,
+                              int width = 640, int height = 480);
 
  private:
   struct Impl;

@@ -38,9 +38,11 @@ StatusOr<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::Create(const mjM
   renderer->width_ = width;
   renderer->height_ = height;
   renderer->folder_ = folder;
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error) return Status::Error(folder + ": cannot create the frame folder: " + error.message());
+  if (!folder.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) return Status::Error(folder + ": cannot create the frame folder: " + error.message());
+  }
 
   gl.context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (gl.context == nullptr) return Status::Error("offscreen rendering: OSMesaCreateContextExt failed");
@@ -73,6 +75,10 @@ OffscreenRenderer::~OffscreenRenderer() = default;
 Status OffscreenRenderer::Capture(const mjModel* model, mjData* data, int track_body,
                                   const std::vector<SceneMarker>& extra) {
   Gl& gl = *gl_;
+  // Several renderers may live in one process (one per env): draw into this one's buffer.
+  if (!OSMesaMakeCurrent(gl.context, gl.buffer.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+    return Status::Error("offscreen rendering: OSMesaMakeCurrent failed");
+  }
   gl.camera.trackbodyid = track_body;
   const mjrRect viewport = {0, 0, width_, height_};
   mjv_updateScene(model, data, &gl.option, nullptr, &gl.camera, mjCAT_ALL, &gl.scene);
@@ -91,6 +97,10 @@ Status OffscreenRenderer::Capture(const mjModel* model, mjData* data, int track_
   const size_t row = static_cast<size_t>(width_) * 3;
   for (int y = 0; y < height_; ++y) {  // GL rows run bottom-up
     std::memcpy(flipped_.data() + row * y, rgb_.data() + row * (height_ - 1 - y), row);
+  }
+  if (folder_.empty()) {  // frames kept in memory only (last_frame)
+    ++frames_;
+    return Status::Ok();
   }
   char name[32];
   std::snprintf(name, sizeof(name), "frame-%05d.png", frames_);

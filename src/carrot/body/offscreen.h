@@ -25,7 +25,8 @@ struct SceneMarker {
 class OffscreenRenderer {
  public:
   // Makes the GL context and MuJoCo's render context; fails with a message when this machine
-  // cannot (no OSMesa, or MuJoCo cannot load GL through it). Frames go to folder/frame-NNNNN.png.
+  // cannot (no OSMesa, or MuJoCo cannot load GL through it). Frames go to folder/frame-NNNNN.png;
+  // with an empty folder they are only kept in memory (last_frame).
   static StatusOr<std::unique_ptr<OffscreenRenderer>> Create(const mjModel* model, const std::string& folder,
                                                              int width, int height);
   ~OffscreenRenderer();
@@ -38,6 +39,10 @@ class OffscreenRenderer {
   // Markers drawn in every frame from now on.
   void set_markers(std::vector<SceneMarker> markers) { markers_ = std::move(markers); }
   int frames() const { return frames_; }
+  // The last captured frame: width() x height() RGB, rows top-down.
+  const std::vector<unsigned char>& last_frame() const { return flipped_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
 
  private:
   OffscreenRenderer() = default;
