@@ -661,19 +661,26 @@ TEST(Training, AShortSeededTrainingBeatsTheUntrainedPolicy) {
   ASSERT_TRUE(train::Train(o).ok());
   const auto before = Evaluate(untrained / "policy.pt", 8);
   EXPECT_EQ(before.second, 0) << "the untrained policy walks straight on";
-  // The training episodes themselves (sampled actions): the last 20 succeed more often than the
-  // first 20, which the barely trained policy walks. (The final policy file of a run this short
+  // The training episodes themselves (sampled actions): the last 25 earn more than the first 25,
+  // which the barely trained policy walks. The mean episode reward is the measure, not the count
+  // of successes, which flipped with any numeric change. Measured over seeds 1-4, before and
+  // after the LMPC's not-converged status: the first 25 averaged -49 to -57, and the rise was
+  // +22 to +130 (seed 1, this test's: +66 and +22). (The final policy file of a run this short
   // is not yet reliable on its own, so it is only checked to load and walk.)
   const auto after = Evaluate(trained / "policy.pt", 2);
   EXPECT_LE(after.first, 200.0);
   const auto lines = Lines(trained / "episodes.jsonl");
   ASSERT_EQ(lines.size(), 100u);
-  int first = 0, last = 0;
-  for (int i = 0; i < 20; ++i) {
-    first += nlohmann::json::parse(lines[i])["outcome"] == "success";
-    last += nlohmann::json::parse(lines[80 + i])["outcome"] == "success";
+  double first = 0.0, last = 0.0;
+  int last_successes = 0;
+  for (int i = 0; i < 25; ++i) {
+    first += nlohmann::json::parse(lines[i])["reward"].get<double>() / 25.0;
+    const auto late = nlohmann::json::parse(lines[75 + i]);
+    last += late["reward"].get<double>() / 25.0;
+    last_successes += late["outcome"] == "success";
   }
-  EXPECT_GT(last, first + 3) << "first 20: " << first << ", last 20: " << last;
+  EXPECT_GT(last, first + 15.0) << "mean reward, first 25: " << first << ", last 25: " << last;
+  EXPECT_GE(last_successes, 1) << "no success among the last 25 training episodes";
 }
 
 }  // namespace
