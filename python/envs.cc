@@ -48,6 +48,7 @@ py::dict StepInfo(const NavigationEnv& env, const StepResult& step, const Episod
   mpc["relaxed"] = now.solves_relaxed - before.solves_relaxed;
   mpc["infeasible"] = now.solves_infeasible - before.solves_infeasible;
   mpc["failed"] = now.solves_failed - before.solves_failed;
+  mpc["not_converged"] = now.solves_not_converged - before.solves_not_converged;
   info["mpc"] = mpc;
   if (step.terminated || step.truncated) {
     py::dict episode;

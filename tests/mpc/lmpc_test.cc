@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "carrot/core/angles.h"
@@ -111,6 +113,36 @@ TEST_F(RecordedInputs, ObjectiveNoWorseThanPerturbedFeasiblePoints) {
   EXPECT_GT(compared, 50);
 }
 
+TEST_F(RecordedInputs, AnIterationLimitIsNotReportedAsSolved) {
+  // One iteration from a cold start: ALGLIB stops at its limit (terminationtype 5) on some QPs.
+  Lmpc builder;
+  QpProblem problem;
+  FootstepPlan scratch;
+  AlglibQpSettings one_iteration;
+  one_iteration.max_iterations = 1;
+  auto limited = MakeAlglibQpSolver(one_iteration);
+  int not_converged = 0, solved = 0;
+  for (size_t i = 0; i < inputs_->size(); i += 7) {
+    builder.BuildProblem((*inputs_)[i], &problem, &scratch);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(builder.variables());
+    const QpResult r = limited->Solve(problem, false, &z);
+    if (r.detail == "alglib terminationtype 5" || r.detail == "alglib terminationtype 7") {
+      EXPECT_EQ(r.status, QpStatus::kNotConverged) << r.detail;
+      ++not_converged;
+    }
+    if (r.status == QpStatus::kSolved) {
+      ++solved;
+      EXPECT_TRUE(r.detail == "alglib terminationtype 1" || r.detail == "alglib terminationtype 2" ||
+                  r.detail == "alglib terminationtype 4")
+          << r.detail;
+    }
+  }
+  EXPECT_GT(not_converged, 0);
+  EXPECT_STREQ(QpStatusName(QpStatus::kNotConverged), "not_converged");
+  EXPECT_TRUE(IsUsable(FootstepStatus::kNotConverged));
+  EXPECT_STREQ(FootstepStatusName(FootstepStatus::kNotConverged), "not_converged");
+}
+
 TEST_F(RecordedInputs, ActiveSetShortcutGivesTheAlglibAnswerAndUsuallyApplies) {
   // The same sequence of QPs, solved by ALGLIB alone and by ALGLIB behind the shortcut.
   Lmpc builder;
@@ -119,13 +151,16 @@ TEST_F(RecordedInputs, ActiveSetShortcutGivesTheAlglibAnswerAndUsuallyApplies) {
   auto plain = MakeAlglibQpSolver();
   auto shortcut = MakeActiveSetShortcut(MakeAlglibQpSolver());
   Eigen::VectorXd a = Eigen::VectorXd::Zero(builder.variables()), b = a;
-  int shortcuts = 0, solved = 0;
+  int shortcuts = 0, solved = 0, not_converged = 0;
   for (const auto& input : *inputs_) {
     builder.BuildProblem(input, &problem, &scratch);
     const QpResult ra = plain->Solve(problem, true, &a);
     const QpResult rb = shortcut->Solve(problem, true, &b);
-    ASSERT_EQ(ra.status == QpStatus::kSolved, rb.status == QpStatus::kSolved);
-    if (ra.status != QpStatus::kSolved) continue;
+    // ALGLIB alone may stop at its iteration limit where the shortcut verifies the optimum.
+    auto answered = [](const QpResult& r) { return r.status == QpStatus::kSolved || r.status == QpStatus::kNotConverged; };
+    ASSERT_EQ(answered(ra), answered(rb));
+    not_converged += ra.status == QpStatus::kNotConverged;
+    if (ra.status != QpStatus::kSolved || rb.status != QpStatus::kSolved) continue;
     ++solved;
     shortcuts += rb.detail.find("KKT") != std::string::npos;
     EXPECT_LE(problem.MaxViolation(b), 1e-8);
@@ -135,8 +170,9 @@ TEST_F(RecordedInputs, ActiveSetShortcutGivesTheAlglibAnswerAndUsuallyApplies) {
     EXPECT_NEAR(problem.Objective(b), problem.Objective(a), 1e-7 * std::max(1.0, std::abs(problem.Objective(a))));
     EXPECT_LE((a.head(6) - b.head(6)).norm(), 1e-3);
   }
-  EXPECT_GT(solved, 0.95 * inputs_->size());
+  EXPECT_GT(solved, 0.95 * inputs_->size()) << not_converged << " stopped at ALGLIB's iteration limit";
   EXPECT_GT(shortcuts, solved / 2) << "the previous active set should usually still be optimal";
+  std::printf("%d of %zu QPs stopped at ALGLIB's iteration limit\n", not_converged, inputs_->size());
 }
 
 TEST_F(RecordedInputs, AgreesWithIpoptOnTheSameQp) {

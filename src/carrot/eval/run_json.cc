@@ -84,6 +84,7 @@ std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes
                                 {"mpc_relaxed", e.solves_relaxed},
                                 {"mpc_infeasible", e.solves_infeasible},
                                 {"mpc_failed", e.solves_failed},
+                                {"mpc_not_converged", e.solves_not_converged},
                                 {"fallback_steps", e.fallback_steps},
                                 {"fallback_touchdowns", e.fallback_touchdowns},
                                 {"mpc_solve_us_mean", e.solve_us_mean},
@@ -133,6 +134,7 @@ StatusOr<std::vector<EpisodeResult>> ParseRunJson(const std::string& text, const
       e.solves_relaxed = item.value("mpc_relaxed", 0);
       e.solves_infeasible = item.value("mpc_infeasible", 0);
       e.solves_failed = item.value("mpc_failed", 0);
+      e.solves_not_converged = item.value("mpc_not_converged", 0);
       e.fallback_steps = item.value("fallback_steps", 0);
       e.fallback_touchdowns = item.value("fallback_touchdowns", 0);
       e.solve_us_mean = item.value("mpc_solve_us_mean", 0.0);

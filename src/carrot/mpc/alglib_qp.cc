@@ -64,10 +64,14 @@ class AlglibQpSolver final : public QpSolver {
     result.iterations = static_cast<int>(report_.inneriterationscount + report_.outeriterationscount);
     const int code = static_cast<int>(report_.terminationtype);
     result.detail = "alglib terminationtype " + std::to_string(code);
+    // ALGLIB minqp: 1, 2, 4 converged (function, step, gradient tests); 5 iteration limit; 7
+    // stopping conditions too stringent; 8 stopped on request; -2, -3 no feasible point.
     if (code == -3 || code == -2) {
       result.status = QpStatus::kInfeasible;  // inconsistent constraints / no feasible point
-    } else if (code > 0) {
+    } else if (code == 1 || code == 2 || code == 4) {
       result.status = QpStatus::kSolved;
+    } else if (code == 5 || code == 7) {
+      result.status = QpStatus::kNotConverged;
     } else {
       result.status = QpStatus::kFailed;
     }

@@ -30,11 +30,15 @@ enum class FootstepStatus {
   kOptimal,          // every constraint holds
   kObstacleRelaxed,  // kinematics hold; an obstacle constraint needed its slack (exact penalty)
   kInfeasible,       // no footstep satisfies the kinematic constraints
-  kSolverFailure,    // the solver stopped without an answer (iteration budget, numerical trouble)
+  kSolverFailure,    // the solver stopped without an answer (numerical trouble)
+  // The solver stopped before its convergence test (iteration limit) at a point that satisfies
+  // every constraint, obstacles included, to the feasibility tolerance: safe, not proven optimal.
+  kNotConverged,
 };
 const char* FootstepStatusName(FootstepStatus status);
 inline bool IsUsable(FootstepStatus status) {
-  return status == FootstepStatus::kOptimal || status == FootstepStatus::kObstacleRelaxed;
+  return status == FootstepStatus::kOptimal || status == FootstepStatus::kObstacleRelaxed ||
+         status == FootstepStatus::kNotConverged;
 }
 
 struct FootstepPlan {

@@ -29,6 +29,7 @@ const char* FootstepStatusName(FootstepStatus status) {
     case FootstepStatus::kObstacleRelaxed: return "obstacle_relaxed";
     case FootstepStatus::kInfeasible: return "infeasible";
     case FootstepStatus::kSolverFailure: return "solver_failure";
+    case FootstepStatus::kNotConverged: return "not_converged";
   }
   return "unknown";
 }
@@ -293,6 +294,9 @@ const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
   plan.iterations = result.iterations;
   if (result.status == QpStatus::kInfeasible || plan.max_violation > params_.feasibility_tolerance * 100.0) {
     plan.status = FootstepStatus::kInfeasible;
+  } else if (result.status == QpStatus::kNotConverged &&
+             problem_.MaxViolation(solution_) <= params_.feasibility_tolerance) {
+    plan.status = FootstepStatus::kNotConverged;  // every row, obstacle rows included, re-checked
   } else if (result.status != QpStatus::kSolved) {
     plan.status = FootstepStatus::kSolverFailure;
   } else if (plan.slack > params_.slack_tolerance) {

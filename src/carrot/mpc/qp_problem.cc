@@ -34,6 +34,7 @@ double QpProblem::MaxViolation(const Eigen::VectorXd& z) const {
 const char* QpStatusName(QpStatus status) {
   switch (status) {
     case QpStatus::kSolved: return "solved";
+    case QpStatus::kNotConverged: return "not_converged";
     case QpStatus::kInfeasible: return "infeasible";
     case QpStatus::kFailed: return "failed";
   }

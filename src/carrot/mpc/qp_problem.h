@@ -25,7 +25,9 @@ struct QpProblem {
   double MaxViolation(const Eigen::VectorXd& z) const;
 };
 
-enum class QpStatus { kSolved, kInfeasible, kFailed };
+// kSolved: the solver's convergence test passed. kNotConverged: it stopped before that test
+// (iteration limit, or tolerances it could not reach) with an answer that is not proven optimal.
+enum class QpStatus { kSolved, kNotConverged, kInfeasible, kFailed };
 const char* QpStatusName(QpStatus status);
 
 struct QpResult {

@@ -173,6 +173,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     if (plan.status == FootstepStatus::kObstacleRelaxed) ++result_.solves_relaxed;
     if (plan.status == FootstepStatus::kInfeasible) ++result_.solves_infeasible;
     if (plan.status == FootstepStatus::kSolverFailure) ++result_.solves_failed;
+    if (plan.status == FootstepStatus::kNotConverged) ++result_.solves_not_converged;
     if (IsUsable(plan.status)) {
       planned = true;
       footstep = plan.footsteps[0];

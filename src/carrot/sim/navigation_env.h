@@ -136,6 +136,7 @@ struct EpisodeResult {
   int solves_relaxed = 0;       // an obstacle constraint used its slack
   int solves_infeasible = 0;
   int solves_failed = 0;
+  int solves_not_converged = 0;  // feasible, re-checked, but the QP stopped at its iteration limit
   // Walkers whose falls are physical (Walker::falls_physically): steps whose swing began toward
   // the last usable plan's footstep (no footstep at the step's first re-solve), and touchdowns on
   // it (none at the last re-solve either).
