@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# Fresh Debian machine -> dependencies, build, and the whole test suite (ctest).
+# Fresh Debian machine -> dependencies, build, the whole test suite (ctest), then the suite again
+# built with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/run-sanitizers.sh).
+# CARROT_SANITIZERS=0 skips the sanitizer stage (about 25 min on 2 cores) for a quick local run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+if [[ "${CARROT_SANITIZERS:-1}" != "0" ]]; then
+  bash scripts/run-sanitizers.sh
+fi
