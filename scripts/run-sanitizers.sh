@@ -12,7 +12,14 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCARROT_BUILD_PYTHON=
 cmake --build build-asan -j "$(nproc)"
 
 SUPPRESSIONS="$PWD/scripts/sanitizers"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0"
+# LeakSanitizer needs ptrace; where a container forbids it, say so and run without leak checks.
+LEAKS=1
+probe=$(ASAN_OPTIONS=detect_leaks=1 build-asan/tests/lip_test --gtest_filter=-* 2>&1 || true)
+if grep -q "LeakSanitizer has encountered a fatal error" <<<"$probe"; then
+  echo "carrot: LeakSanitizer cannot run on this machine (no ptrace); running without leak checks" >&2
+  LEAKS=0
+fi
+export ASAN_OPTIONS="detect_leaks=$LEAKS:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$SUPPRESSIONS/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPPRESSIONS/ubsan.supp"
 # Training.AShortSeededTrainingBeatsTheUntrainedPolicy: 100 tiny training episodes, 150 s in the
