@@ -1,9 +1,11 @@
 #include "carrot/world/generator.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
 #include <deque>
+#include <optional>
 
 #include "carrot/core/angles.h"
 
@@ -114,6 +116,32 @@ Obstacle Wall(const Eigen::Vector2d& center, const Eigen::Vector2d& direction, d
   return Obstacle::MakePolygon(polygon).value();
 }
 
+bool EndpointsClear(const Obstacle& obstacle, const Scenario& scenario, const GeneratorParams& params) {
+  return obstacle.SignedDistance(scenario.start) >= params.endpoint_clearance &&
+         obstacle.SignedDistance(scenario.goal) >= params.endpoint_clearance;
+}
+
+// Draws (each draw may give up with nullopt) until a scenario has every obstacle clear of its
+// start and goal and a collision-free path, at most params.max_attempts times from `seed`'s
+// stream; then the empty scenario toward `fallback_goal` (never with the defaults: tested).
+template <class Draw>
+Scenario FirstValidDraw(const std::string& name, const Eigen::Vector2d& fallback_goal, uint64_t seed,
+                        const GeneratorParams& params, Draw draw) {
+  DeterministicRng rng(seed);
+  for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
+    std::optional<Scenario> scenario = draw(rng);
+    if (!scenario) continue;
+    scenario->name = name;
+    const bool clear = std::all_of(scenario->obstacles.begin(), scenario->obstacles.end(),
+                                   [&](const Obstacle& o) { return EndpointsClear(o, *scenario, params); });
+    if (clear && HasCollisionFreePath(*scenario, params)) return *std::move(scenario);
+  }
+  Scenario empty;
+  empty.name = name;
+  empty.goal = fallback_goal;
+  return empty;
+}
+
 // One draw of a stress family (SuiteKind::kStress); it may block the way (the caller checks).
 Scenario DrawStressScenario(const std::string& family, DeterministicRng& rng, const GeneratorParams& params) {
   Scenario scenario;
@@ -168,28 +196,17 @@ Scenario DrawStressScenario(const std::string& family, DeterministicRng& rng, co
 
 Scenario GenerateStressScenario(const std::string& name, const std::string& family, uint64_t seed,
                                 const GeneratorParams& params) {
-  DeterministicRng rng(seed);
-  for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
-    Scenario scenario = DrawStressScenario(family, rng, params);
-    scenario.name = name;
-    bool clear = true;
-    for (const auto& obstacle : scenario.obstacles)
-      clear = clear && obstacle.SignedDistance(scenario.start) >= params.endpoint_clearance &&
-              obstacle.SignedDistance(scenario.goal) >= params.endpoint_clearance;
-    if (clear && HasCollisionFreePath(scenario, params)) return scenario;
-  }
-  Scenario empty;  // never with the defaults (tested)
-  empty.name = name;
-  empty.goal = {params.area_max, params.area_max};
-  return empty;
+  return FirstValidDraw(name, {params.area_max, params.area_max}, seed, params,
+                        [&](DeterministicRng& rng) -> std::optional<Scenario> {
+                          return DrawStressScenario(family, rng, params);
+                        });
 }
 
 Scenario GenerateScenario(const std::string& name, int obstacle_count, const std::optional<Eigen::Vector2d>& goal,
                           uint64_t seed, const GeneratorParams& params) {
-  DeterministicRng rng(seed);
-  for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
+  const Eigen::Vector2d fallback_goal = goal.value_or(Eigen::Vector2d(params.area_max, params.area_max));
+  return FirstValidDraw(name, fallback_goal, seed, params, [&](DeterministicRng& rng) -> std::optional<Scenario> {
     Scenario scenario;
-    scenario.name = name;
     scenario.start = Eigen::Vector2d::Zero();
     if (goal) {
       scenario.goal = *goal;
@@ -200,26 +217,19 @@ Scenario GenerateScenario(const std::string& name, int obstacle_count, const std
         scenario.goal = {goal_x, goal_y};
       } while ((scenario.goal - scenario.start).norm() < params.goal_min_distance);
     }
-    bool placed_all = true;
-    for (int i = 0; i < obstacle_count && placed_all; ++i) {
-      placed_all = false;
-      for (int tries = 0; tries < 200; ++tries) {
+    for (int i = 0; i < obstacle_count; ++i) {
+      bool placed = false;
+      for (int tries = 0; tries < 200 && !placed; ++tries) {
         Obstacle obstacle = RandomObstacle(rng, params);
-        if (obstacle.SignedDistance(scenario.start) >= params.endpoint_clearance &&
-            obstacle.SignedDistance(scenario.goal) >= params.endpoint_clearance) {
+        if (EndpointsClear(obstacle, scenario, params)) {
           scenario.obstacles.push_back(std::move(obstacle));
-          placed_all = true;
-          break;
+          placed = true;
         }
       }
+      if (!placed) return std::nullopt;
     }
-    if (placed_all && HasCollisionFreePath(scenario, params)) return scenario;
-  }
-  // With the defaults this never happens; a wrong parameter set should not loop forever.
-  Scenario empty;
-  empty.name = name;
-  empty.goal = goal.value_or(Eigen::Vector2d(params.area_max, params.area_max));
-  return empty;
+    return scenario;
+  });
 }
 
 std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const GeneratorParams& params) {
