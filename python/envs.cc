@@ -198,7 +198,7 @@ double Env::StepLoop(const py::array_t<double, py::array::c_style | py::array::f
   const double* d = ActionRows(actions, rows, "step_loop");
   const auto start = std::chrono::steady_clock::now();
   for (int t = 0; t < rows; ++t) {
-    if (env_->done()) StartEpisode(rng_.UniformInt(0, static_cast<int>(config_.scenarios.size()) - 1));
+    if (env_->done()) StartEpisode(ScenarioIndex(py::none()));
     py::gil_scoped_release release;
     env_->Step(SubgoalAction{d[2 * t], d[2 * t + 1]});
   }
@@ -334,16 +334,17 @@ py::tuple VectorEnv::Step(const py::array_t<double, py::array::c_style | py::arr
   py::array_t<double> rewards(n);
   py::array_t<bool> terminated(n), truncated(n), final_mask(n);
   py::list outcomes, scenarios, final_observation, final_info;
-  py::dict terms;
-  for (const char* key : {"goal", "heading", "action", "velocity", "obstacle", "terminal"}) terms[key] = py::array_t<double>(n);
+  py::dict terms;  // one array per reward term, keyed as in StepInfo
   for (int i = 0; i < n; ++i) {
     const StepResult& step = batch_.last(i);
     rewards.mutable_at(i) = step.reward.total;
     terminated.mutable_at(i) = step.terminated;
     truncated.mutable_at(i) = step.truncated;
     const py::dict info = StepInfo(batch_.env(i), step, before[i]);
-    for (auto item : info["reward_terms"].cast<py::dict>())
+    for (auto item : info["reward_terms"].cast<py::dict>()) {
+      if (!terms.contains(item.first)) terms[item.first] = py::array_t<double>(n);
       terms[item.first].cast<py::array_t<double>>().mutable_at(i) = item.second.cast<double>();
+    }
     outcomes.append(info["outcome"]);
     scenarios.append(info["scenario"]);
     const bool ended = step.terminated || step.truncated;

@@ -41,8 +41,9 @@ EnvConfig ConfigFrom(const py::object& source, const std::string& walker, const 
 }
 
 // A committed policy's short name (policies/NAME/policy.pt, found from any working directory)
-// or a policy file.
+// or a policy file; empty: the committed sac-demo.
 std::string PolicyPath(const std::string& name_or_path) {
+  if (name_or_path.empty()) return PolicyPath("sac-demo");
   const std::filesystem::path path(name_or_path);
   if (path.has_extension() || path.has_parent_path() || std::filesystem::exists(path)) return name_or_path;
   return FindDataPath(std::filesystem::path("policies") / name_or_path / "policy.pt").string();
@@ -84,7 +85,7 @@ class PyPlanner {
     StackOptions options;
     options.rrt = rrt;
     options.stochastic = stochastic;
-    if (name == "policy") options.policy_path = PolicyPath(policy.empty() ? "sac-demo" : policy);
+    if (name == "policy") options.policy_path = PolicyPath(policy);
     auto made = MakePlanner(name, options);
     if (!made.ok()) Raise(made.status());
     planner_ = std::move(made.value());
@@ -125,7 +126,7 @@ std::string Run(const std::string& planner, const py::object& suite, int trials,
   request.threads = threads;
   request.stack = config.stack;
   request.stack.stochastic = stochastic;
-  if (planner == "policy") request.stack.policy_path = PolicyPath(policy.empty() ? "sac-demo" : policy);
+  if (planner == "policy") request.stack.policy_path = PolicyPath(policy);
   request.episode = config.episode;
   if (trials < 1) throw py::value_error("trials must be at least 1");
   StatusOr<std::vector<EpisodeResult>> results = Status::Ok();

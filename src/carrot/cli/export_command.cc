@@ -57,16 +57,12 @@ void AddExportCommand(CLI::App& app) {
     const fs::path policy = o->policy == learn::kDefaultPolicyPath ? FindDataPath(o->policy) : fs::path(o->policy);
     const fs::path out(o->out);
     const fs::path contract_path = out.parent_path() / "policy_contract.json";
-    auto contract = learn::PolicyContractJson(policy);
+    // ONNX is converted from the TorchScript module, written beside the target for the exporter.
+    const fs::path script_module =
+        o->format == "torchscript" ? out : TemporarySibling(fs::path(out.string() + ".pt"));
+    const auto contract = learn::ExportTorchScript(policy, script_module);
     if (!contract.ok()) Fail(contract.status().message());
-    if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-    if (o->format == "torchscript") {
-      const Status written = learn::ExportTorchScript(policy, out);
-      if (!written.ok()) Fail(written.message());
-    } else {
-      const fs::path script_module = TemporarySibling(fs::path(out.string() + ".pt"));
-      const Status written = learn::ExportTorchScript(policy, script_module);
-      if (!written.ok()) Fail(written.message());
+    if (o->format == "onnx") {
       const fs::path onnx = TemporarySibling(out);
       const ProcessResult exported =
           RunProcess({PythonInterpreter(), "-c", kOnnxScript, script_module.string(), onnx.string()}, ProcessIo{});

@@ -56,8 +56,6 @@ std::string ForwardSource(const NetworkConfig& c, const RewardParams& bounds) {
   return s.str();
 }
 
-StatusOr<std::unique_ptr<Policy>> LoadForExport(const std::filesystem::path& policy_file) { return Policy::Load(policy_file); }
-
 nlohmann::json Contract(const Policy& policy, const std::filesystem::path& policy_file) {
   const auto& impl = policy.impl();
   const ScalarScaling& scaling = NetworkScalarScaling();
@@ -105,8 +103,8 @@ nlohmann::json Contract(const Policy& policy, const std::filesystem::path& polic
 
 }  // namespace
 
-Status ExportTorchScript(const std::filesystem::path& policy_file, const std::filesystem::path& out) {
-  auto policy = LoadForExport(policy_file);
+StatusOr<std::string> ExportTorchScript(const std::filesystem::path& policy_file, const std::filesystem::path& out) {
+  auto policy = Policy::Load(policy_file);
   if (!policy.ok()) return policy.status();
   const auto& impl = policy.value()->impl();
   try {
@@ -121,9 +119,11 @@ Status ExportTorchScript(const std::filesystem::path& policy_file, const std::fi
     module.define(ForwardSource(impl.config, RewardParams{}));
     module.eval();
     std::ostringstream bytes;
-    torch::jit::ExtraFilesMap extra{{"policy_contract.json", Contract(*policy.value(), policy_file).dump(2)}};
-    module.save(bytes, extra);
-    return WriteFileAtomically(out, bytes.str());
+    const std::string contract = Contract(*policy.value(), policy_file).dump(2);
+    module.save(bytes, {{"policy_contract.json", contract}});
+    const Status written = WriteFileAtomically(out, bytes.str());
+    if (!written.ok()) return written;
+    return contract;
   } catch (const std::exception& e) {
     // LibTorch's messages span lines (the first may be empty): keep the first line with text.
     std::istringstream lines(e.what());
@@ -131,12 +131,6 @@ Status ExportTorchScript(const std::filesystem::path& policy_file, const std::fi
     while (first.empty() && std::getline(lines, line)) first = line;
     return Status::Error(out.string() + ": cannot export the policy (" + first + ")");
   }
-}
-
-StatusOr<std::string> PolicyContractJson(const std::filesystem::path& policy_file) {
-  auto policy = LoadForExport(policy_file);
-  if (!policy.ok()) return policy.status();
-  return Contract(*policy.value(), policy_file).dump(2);
 }
 
 }  // namespace carrot::learn

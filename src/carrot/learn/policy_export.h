@@ -16,10 +16,9 @@ inline constexpr int kContractFormatVersion = 1;
 // actions: grid [B, 64, 64] of 0/1 cells (any dtype), scalars [B, 14] raw SI values in the order
 // of the contract -> [B, 2] float64 (d_c in m, phi_c in rad), the squashed mean as
 // `carrot run --planner policy` takes it. The normalisation is inside the module.
-Status ExportTorchScript(const std::filesystem::path& policy_file, const std::filesystem::path& out);
-
-// The contract of `policy_file` as JSON: versions, observation layout (grid geometry, scalar
-// names, units and their normalisation), action bounds and scaling, and the policy's metadata.
-StatusOr<std::string> PolicyContractJson(const std::filesystem::path& policy_file);
+// Returns the contract it embeds (extra file policy_contract.json) as JSON: versions,
+// observation layout (grid geometry, scalar names, units and their normalisation), action
+// bounds and scaling, and the policy's metadata.
+StatusOr<std::string> ExportTorchScript(const std::filesystem::path& policy_file, const std::filesystem::path& out);
 
 }  // namespace carrot::learn
