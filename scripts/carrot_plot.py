@@ -362,7 +362,12 @@ def write_report(folder, figures):
              "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
              "text-align:right}th{background:#eee}td:first-child{text-align:left}"
              "img{max-width:100%;border:1px solid #ddd}figure{margin:2em 0}figcaption{color:#555}",
-             "</style></head><body>", tables, "<h2>Figures</h2>"]
+             "</style></head><body>"]
+    viewers = sorted(name for name in os.listdir(folder) if name.startswith("viewer-") and name.endswith(".html"))
+    if viewers:  # written by carrot evaluate (carrot view), one per suite
+        links = ", ".join(f"<a href='{html.escape(name)}'>{html.escape(name[7:-5])}</a>" for name in viewers)
+        parts.append(f"<p>Watch the episodes in the interactive viewer: {links}.</p>")
+    parts += [tables, "<h2>Figures</h2>"]
     for path, caption in figures:
         with open(path, "rb") as f:
             data = base64.b64encode(f.read()).decode("ascii")

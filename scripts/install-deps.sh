@@ -25,7 +25,11 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy  # the Python module (docs/python.md)
   python3-yaml             # scenario dicts from Python
   python3-torch python3-onnx  # carrot export (TorchScript check, ONNX exporter and checker)
+  zlib1g-dev               # compressed episode data in carrot view's pages
+  nodejs chromium          # the viewer: bundled with npm + esbuild, tested in headless Chromium
 )
+# npm comes with some nodejs builds and is Debian's own package otherwise.
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 missing=()
 for package in "${PACKAGES[@]}"; do

@@ -2,12 +2,13 @@
 # The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (GCC) into
 # build-asan/, then run under them. Any report from carrot's code fails the test that made it.
 # Leave out the slowest training test (listed in SLOW below, with why); Python tests are not
-# built here (the extension would need libasan preloaded into Debian's python3).
+# built here (the extension would need libasan preloaded into Debian's python3), nor the
+# viewer's browser tests (they test the page in Chromium; `carrot view` itself runs in cli_test).
 # Usage: bash scripts/run-sanitizers.sh   (after scripts/install-deps.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCARROT_BUILD_PYTHON=OFF -DCARROT_BUILD_BENCH=OFF \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCARROT_BUILD_PYTHON=OFF -DCARROT_BUILD_BENCH=OFF -DCARROT_BUILD_VIEWER=OFF \
   -DCMAKE_CXX_FLAGS="$FLAGS" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j "$(nproc)"
 

@@ -7,7 +7,8 @@ add_library(carrot_core STATIC
   carrot/core/atomic_file.cc
   carrot/core/thread_pool.cc
   carrot/core/machine.cc
-  carrot/core/data_path.cc)
+  carrot/core/data_path.cc
+  carrot/core/base64.cc)
 target_include_directories(carrot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(carrot_core PUBLIC Eigen3::Eigen Threads::Threads)
 
@@ -87,6 +88,7 @@ file(READ ${CARROT_BIPED_MODEL} CARROT_BIPED_MODEL_TEXT)
 configure_file(carrot/body/biped_model.cc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/body/biped_model.cc @ONLY)
 add_library(carrot_body STATIC
   carrot/body/mujoco_walker.cc
+  carrot/body/body_poses.cc
   carrot/body/gait_check.cc
   carrot/body/offscreen.cc
   carrot/body/walker_config.cc
@@ -118,8 +120,9 @@ add_library(carrot_eval STATIC
   carrot/eval/metrics.cc
   carrot/eval/run_json.cc
   carrot/eval/runner.cc
-  carrot/eval/evaluation.cc)
-target_link_libraries(carrot_eval PUBLIC carrot_planners PRIVATE nlohmann_json::nlohmann_json)
+  carrot/eval/evaluation.cc
+  carrot/eval/viewer_page.cc)
+target_link_libraries(carrot_eval PUBLIC carrot_planners PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 add_library(carrot_bench_lib STATIC
   carrot/eval/benchmarks.cc)
@@ -141,5 +144,6 @@ add_executable(carrot
   carrot/cli/collect_command.cc
   carrot/cli/train_command.cc
   carrot/cli/gait_command.cc
-  carrot/cli/export_command.cc)
+  carrot/cli/export_command.cc
+  carrot/cli/view_command.cc)
 target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval carrot_data carrot_train CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

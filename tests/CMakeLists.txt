@@ -7,6 +7,7 @@ function(carrot_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+carrot_test(core_test core/base64_test.cc)
 carrot_test(world_test world/geometry_test.cc world/scenario_io_test.cc world/generator_test.cc)
 carrot_test(perception_test perception/occupancy_grid_test.cc)
 carrot_test(lip_test lip/lip_model_test.cc)
@@ -55,4 +56,37 @@ if(CARROT_BUILD_PYTHON)
   set_tests_properties(Python.example_train_ppo PROPERTIES PASS_REGULAR_EXPRESSION "done: 2048 env steps")
   set_tests_properties(Python.example_evaluate_policy PROPERTIES PASS_REGULAR_EXPRESSION "successes.*wrote")
   set_tests_properties(Python.bench_env_steps PROPERTIES PASS_REGULAR_EXPRESSION "VectorEnv\\(8\\) C\\+\\+")
+endif()
+
+if(CARROT_BUILD_VIEWER)
+  # The viewer in Debian's Chromium (headless, playwright-core from viewer/node_modules): an
+  # evaluation of five methods on tests/viewer/scenarios.yaml, its viewer page, then the browser
+  # test (readouts against the traces, scrubbing, pickers, opening time, fps, a damaged page).
+  set(VIEWER_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+  add_test(NAME Viewer.evaluation
+           COMMAND $<TARGET_FILE:carrot> evaluate --suite ${CMAKE_CURRENT_SOURCE_DIR}/viewer/scenarios.yaml
+                   --methods lmpc,rrt-lmpc,sac-demo,sac,ppo --trials 1 --no-figures --quiet
+                   --out ${VIEWER_TEST_DIR}/evaluation)
+  set_tests_properties(Viewer.evaluation PROPERTIES FIXTURES_SETUP viewer_evaluation)
+  add_test(NAME Viewer.browser
+           COMMAND ${CARROT_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/viewer_test.mjs
+                   ${VIEWER_TEST_DIR}/evaluation/viewer-scenarios.html ${VIEWER_TEST_DIR}/evaluation/traces
+                   ${VIEWER_TEST_DIR}/screenshots
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/viewer)
+  # It measures the opening time and frame rate (printed, not checked): alone on the machine.
+  set_tests_properties(Viewer.browser PROPERTIES FIXTURES_REQUIRED viewer_evaluation TIMEOUT 180 RUN_SERIAL TRUE)
+  # MuJoCo episodes: the page adds the 3-D view of the biped.
+  add_test(NAME Viewer.mujoco_run
+           COMMAND $<TARGET_FILE:carrot> run --planner lmpc --walker mujoco
+                   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/viewer/scenarios.yaml --trace-dt 0.05
+                   --out ${VIEWER_TEST_DIR}/mujoco)
+  add_test(NAME Viewer.mujoco_page COMMAND $<TARGET_FILE:carrot> view ${VIEWER_TEST_DIR}/mujoco)
+  set_tests_properties(Viewer.mujoco_run PROPERTIES FIXTURES_SETUP viewer_mujoco_run)
+  set_tests_properties(Viewer.mujoco_page PROPERTIES FIXTURES_REQUIRED viewer_mujoco_run FIXTURES_SETUP viewer_mujoco)
+  add_test(NAME Viewer.mujoco_browser
+           COMMAND ${CARROT_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/viewer_test.mjs
+                   ${VIEWER_TEST_DIR}/mujoco/viewer.html ${VIEWER_TEST_DIR}/mujoco ${VIEWER_TEST_DIR}/screenshots-mujoco
+                   --expect-3d 1
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/viewer)
+  set_tests_properties(Viewer.mujoco_browser PROPERTIES FIXTURES_REQUIRED viewer_mujoco TIMEOUT 180 RUN_SERIAL TRUE)
 endif()

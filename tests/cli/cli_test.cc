@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -332,6 +333,54 @@ TEST(Cli, EvaluateWritesEveryArtefactAndReportsAFailedMethod) {
   const CommandResult bad = RunCarrot("evaluate --suite no/such --out " + out.string(), true);
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("no/such"), std::string::npos) << bad.output;
+}
+
+TEST(Cli, ViewWritesOnePageAndNamesUnreadableTraces) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(testing::TempDir()) / "cli-view";
+  fs::remove_all(root);
+  const auto suite = TempFile("view.yaml",
+                              "- {name: v0, start: {x: 0, y: 0}, goal: {x: 3, y: 0}, obstacles: "
+                              "[{type: circle, center: [1.5, 0.5], radius: 0.3}]}\n"
+                              "- {name: v1, start: {x: 0, y: 0}, goal: {x: 0, y: 2}}\n");
+  ASSERT_EQ(RunCarrot("run --planner lmpc --scenario " + suite.string() + " --out " + (root / "run").string(), true)
+                .exit_code,
+            0);
+  const fs::path page = root / "page.html";
+  CommandResult result = RunCarrot("view " + (root / "run").string() + " --out " + page.string(), true);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("2 episodes of 2 scenarios"), std::string::npos) << result.output;
+  std::ifstream in(page);
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("id=\"carrot-index\""), std::string::npos);
+  EXPECT_NE(html.str().find("\"name\":\"v1\""), std::string::npos);
+  int script_ends = 0;  // nothing inside the data ends a <script> element early
+  for (size_t at = html.str().find("</script"); at != std::string::npos; at = html.str().find("</script", at + 1))
+    ++script_ends;
+  EXPECT_EQ(script_ends, 4);  // the index, one per episode, the viewer's script
+
+  // A trace cut short: named on stderr and in the page, exit code 1, the readable ones kept.
+  std::ifstream whole(root / "run" / "v0-trial0.json");
+  std::stringstream text;
+  text << whole.rdbuf();
+  std::ofstream(root / "run" / "v2-trial0.json") << text.str().substr(0, text.str().size() / 2);
+  result = RunCarrot("view " + (root / "run").string() + " --out " + page.string(), true);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.output.find("v2-trial0.json: not valid JSON (truncated?)"), std::string::npos) << result.output;
+  std::ifstream again(page);
+  std::stringstream html2;
+  html2 << again.rdbuf();
+  EXPECT_NE(html2.str().find("v2-trial0.json: not valid JSON"), std::string::npos);
+
+  // Nothing readable: one line, exit 1, no page.
+  fs::create_directories(root / "empty");
+  std::ofstream(root / "empty" / "x-trial0.json") << "{\"format\": \"carrot-trajectory\", \"format_version\": 2}";
+  result = RunCarrot("view " + (root / "empty").string(), true);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.output.find("no readable trajectory files"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("x-trial0.json: missing or mistyped field"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(root / "empty" / "viewer.html"));
 }
 
 }  // namespace

@@ -7,11 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "carrot/core/angles.h"
+#include "carrot/core/base64.h"
 #include "carrot/mpc/lmpc.h"
 #include "carrot/planners/goal_direct.h"
 #include "carrot/sim/lip_walker.h"
 #include "carrot/sim/trajectory_io.h"
 #include "carrot/world/generator.h"
+#include "carrot/world/scenario_io.h"
 
 namespace carrot {
 namespace {
@@ -170,6 +172,52 @@ TEST(Episode, TrajectoryFileHasTheDocumentedFields) {
   EXPECT_EQ(json["solves"]["solve_us"].size(), static_cast<size_t>(result.solves));
   for (const char* key : {"footstep", "heading", "velocity", "turn_rate", "stance", "reward", "action"})
     EXPECT_TRUE(json["steps_detail"][0].contains(key)) << key;
+}
+
+// Trajectory format 2: what the viewer draws. The grid of each step is the one the planner saw,
+// packed one bit per cell; each solve keeps its planned footsteps and its CBF half-planes.
+TEST(Episode, TrajectoryFileKeepsGridsPlansAndHalfPlanes) {
+  const auto parsed = ParseScenarios(
+      "{name: ahead, start: {x: 0, y: 0}, goal: {x: 6, y: 0}, obstacles: "
+      "[{type: circle, center: [3, 0.9], radius: 0.4}, {type: polygon, vertices: [[2, -2], [3, -1.5], [2.5, -1]]}]}",
+      "test");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
+  const Scenario scenario = parsed->front();
+  const EpisodeResult result = RunGoalDirect(scenario, 1, /*record_trace=*/true);
+  const nlohmann::json json = nlohmann::json::parse(EpisodeTraceJson(result, scenario));
+  EXPECT_EQ(json["format_version"], 2);
+  const auto& steps = json["steps_detail"];
+  int occupied_steps = 0;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const auto bytes = DecodeBase64(steps[i]["grid"].get<std::string>());
+    ASSERT_TRUE(bytes.has_value());
+    ASSERT_EQ(bytes->size(), 512u);
+    const auto& cells = result.trace.steps[i].grid.cells();
+    for (size_t c = 0; c < cells.size(); ++c) ASSERT_EQ(((*bytes)[c / 8] >> (c % 8)) & 1, cells[c]) << i << " " << c;
+    occupied_steps += result.trace.steps[i].grid.CountOccupied() > 0;
+  }
+  EXPECT_GT(occupied_steps, 0);  // the obstacles were seen
+
+  const auto& solves = json["solves"];
+  ASSERT_EQ(solves["footsteps"].size(), static_cast<size_t>(result.solves));
+  ASSERT_EQ(solves["half_planes"].size(), static_cast<size_t>(result.solves));
+  const LmpcParams lmpc;
+  int planes = 0;
+  for (size_t j = 0; j < solves["footsteps"].size(); ++j) {
+    const bool usable = solves["status"][j] != "infeasible" && solves["status"][j] != "solver_failure";
+    EXPECT_EQ(solves["footsteps"][j].size(), usable ? static_cast<size_t>(lmpc.horizon) : 0u);
+    EXPECT_EQ(solves["half_planes"][j].size(), static_cast<size_t>(solves["obstacles"][j].get<int>()));
+    for (const auto& plane : solves["half_planes"][j]) {
+      const Eigen::Vector2d point(plane[0], plane[1]), normal(plane[2], plane[3]);
+      EXPECT_NEAR(normal.norm(), 1.0, 2e-4);
+      EXPECT_NEAR(plane[4].get<double>(), lmpc.robot_radius + lmpc.cbf_margin, 1e-9);
+      EXPECT_NEAR(scenario.Clearance(point), 0.0, 2e-4);  // on an obstacle's boundary
+      ++planes;
+    }
+  }
+  EXPECT_GT(planes, 0);
+  // The first solve's plan starts with the footstep the first step landed on (LIP walker).
+  EXPECT_NEAR(solves["footsteps"][0][0][0].get<double>(), result.trace.steps[0].footstep.x(), 0.05);
 }
 
 }  // namespace

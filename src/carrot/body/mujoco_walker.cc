@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "carrot/body/biped_model.h"
+#include "carrot/body/body_poses.h"
 #include "carrot/body/offscreen.h"
 #include "carrot/core/angles.h"
 #include "carrot/world/generator.h"
@@ -210,6 +211,7 @@ struct MujocoWalker::Impl {
       workspace[contacts - 1].lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n + m);
     }
     joints.names = actuator_names;
+    DescribeBodies(model, &joints);
     return Status::Ok();
   }
 
@@ -533,6 +535,7 @@ struct MujocoWalker::Impl {
         sample.positions.push_back(data->qpos[actuator_qpos[i]]);
         sample.torques.push_back(data->actuator_force[i]);
       }
+      AppendBodyPoses(model, data, &sample.body_poses);
       joints.samples.push_back(std::move(sample));
       next_record += params.record_period;
     }

@@ -338,6 +338,16 @@ figures/*.png and *.svg, report.html.)");
     if (!o->quiet)
       std::fprintf(stderr, "carrot evaluate: wrote results.json and results.md to %s (%d of %d runs failed), %.0f s\n",
                    o->out.c_str(), failed, count, evaluation.wall_s);
+    // One viewer page per suite (linked from report.html): a suite's traces are read lazily, so
+    // the page opens as fast as its first scenario.
+    for (const auto& suite : evaluation.suites) {
+      ViewerPageOptions view;
+      view.suite = SafeName(suite.name);
+      view.title = fs::path(o->out).filename().string() + ", suite " + suite.name;
+      const std::string page = (out / ("viewer-" + SafeName(suite.name) + ".html")).string();
+      if (WriteViewerPage(o->out, page, view, o->quiet) != 0 && !o->quiet)
+        std::fprintf(stderr, "carrot evaluate: no viewer page for suite %s (see above)\n", suite.name.c_str());
+    }
     if (o->no_figures) return;
     if (RunPlotScript({"evaluation", o->out}) != 0) Exit(1);
   });

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   carrot::cli::AddBenchCommand(app);
   carrot::cli::AddGaitCheckCommand(app);
   carrot::cli::AddExportCommand(app);
+  carrot::cli::AddViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -79,6 +79,14 @@ class PlanFallback {
   int next_ = 0;
 };
 
+// One linear CBF row set of the last solve, as a half-plane of the CoM: the controller keeps
+// normal . (p - point) >= clearance (up to its slack) at every predicted step boundary.
+struct CbfHalfPlane {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();   // closest point of the obstacle's hull, m
+  Eigen::Vector2d normal = Eigen::Vector2d::UnitX();  // outward unit normal there
+  double clearance = 0.0;                              // robot radius + margin, m
+};
+
 class FootstepController {
  public:
   virtual ~FootstepController() = default;
@@ -86,6 +94,9 @@ class FootstepController {
   virtual void Reset() = 0;
   virtual int horizon() const = 0;
   virtual const FootstepPlan& Solve(const FootstepInput& input) = 0;
+  // The obstacle half-planes of the last Solve, for traces and viewers (none for controllers
+  // whose obstacle constraints are not half-planes).
+  virtual void LastHalfPlanes(std::vector<CbfHalfPlane>* out) const { out->clear(); }
 };
 
 }  // namespace carrot

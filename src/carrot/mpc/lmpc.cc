@@ -312,4 +312,10 @@ const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
   return plan_;
 }
 
+void Lmpc::LastHalfPlanes(std::vector<CbfHalfPlane>* out) const {
+  out->clear();
+  const double clearance = params_.robot_radius + params_.cbf_margin;
+  for (const BoundaryPoint& boundary : in_range_) out->push_back({boundary.closest, boundary.normal, clearance});
+}
+
 }  // namespace carrot

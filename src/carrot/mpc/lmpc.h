@@ -44,6 +44,7 @@ class Lmpc final : public FootstepController {
   void Reset() override;
   int horizon() const override { return params_.horizon; }
   const FootstepPlan& Solve(const FootstepInput& input) override;
+  void LastHalfPlanes(std::vector<CbfHalfPlane>* out) const override;
 
   // Builds the QP for `input` without solving it (for tests and the IPOPT reference).
   void BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan) const;

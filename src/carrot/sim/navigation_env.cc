@@ -187,7 +187,10 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
       ++result_.fallback_steps;
     }
     if (episode_.record_trace) {
-      result_.trace.solves.push_back({step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints});
+      SolveRecord record{step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints, {}, {}};
+      if (IsUsable(plan.status)) record.footsteps.assign(plan.footsteps.begin(), plan.footsteps.begin() + plan.horizon);
+      controller_.LastHalfPlanes(&record.half_planes);
+      result_.trace.solves.push_back(std::move(record));
     }
     for (int s = 0; s < episode_.collision_substeps; ++s) {
       const Eigen::Vector2d before = walker_.state().com.position;
@@ -270,6 +273,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     record.reward = last_.reward;
     record.clearance = step_clearance;
     record.nearest_obstacle_distance = local_map_.nearest_obstacle_distance;
+    record.grid = local_map_.grid;
     result_.trace.steps.push_back(record);
   }
   result_.reward += last_.reward.total;

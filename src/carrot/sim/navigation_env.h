@@ -88,6 +88,8 @@ struct SolveRecord {
   double solve_us = 0.0;   // wall time, microseconds
   FootstepStatus status = FootstepStatus::kOptimal;
   int obstacle_constraints = 0;
+  std::vector<Eigen::Vector2d> footsteps;  // the plan over the horizon (empty when not usable)
+  std::vector<CbfHalfPlane> half_planes;   // the obstacle constraints of this solve
 };
 
 struct StepRecord {
@@ -100,6 +102,7 @@ struct StepRecord {
   RewardTerms reward;
   double clearance = 0.0;                // smallest CoM-obstacle distance during the step, m
   double nearest_obstacle_distance = 0.0;  // d_o at the step start, m
+  OccupancyGrid grid;                    // what the planner saw at the step start
 };
 
 struct EpisodeTrace {

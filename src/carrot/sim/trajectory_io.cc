@@ -1,9 +1,11 @@
 #include "carrot/sim/trajectory_io.h"
 
+#include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "carrot/core/atomic_file.h"
+#include "carrot/core/base64.h"
 #include "carrot/core/version.h"
 #include "carrot/world/scenario_io.h"
 
@@ -11,6 +13,10 @@ namespace carrot {
 namespace {
 
 nlohmann::json Xy(const Eigen::Vector2d& v) { return nlohmann::json::array({v.x(), v.y()}); }
+
+// Planned footsteps, half-planes and body poses at 0.1 mm (1e-4 of a unit vector or quaternion):
+// finer than any viewer draws, and short in JSON.
+double Rounded(double value) { return std::round(value * 1e4) / 1e4; }
 
 }  // namespace
 
@@ -69,6 +75,7 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
     step["turn_rate"] = s.turn_rate;
     step["clearance_m"] = s.clearance;
     step["d_o"] = s.nearest_obstacle_distance;
+    step["grid"] = EncodeBase64(PackBits(s.grid.cells().data(), s.grid.cells().size()));
     step["reward"] = {{"goal", s.reward.goal},         {"heading", s.reward.heading},
                       {"action", s.reward.action},     {"velocity", s.reward.velocity},
                       {"obstacle", s.reward.obstacle}, {"terminal", s.reward.terminal},
@@ -81,12 +88,22 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
   solves["solve_us"] = nlohmann::json::array();
   solves["status"] = nlohmann::json::array();
   solves["obstacles"] = nlohmann::json::array();
+  solves["footsteps"] = nlohmann::json::array();
+  solves["half_planes"] = nlohmann::json::array();
   for (const auto& s : result.trace.solves) {
     solves["step"].push_back(s.step);
     solves["t"].push_back(s.time);
     solves["solve_us"].push_back(s.solve_us);
     solves["status"].push_back(FootstepStatusName(s.status));
     solves["obstacles"].push_back(s.obstacle_constraints);
+    nlohmann::json footsteps = nlohmann::json::array();
+    for (const auto& f : s.footsteps) footsteps.push_back({Rounded(f.x()), Rounded(f.y())});
+    solves["footsteps"].push_back(std::move(footsteps));
+    nlohmann::json planes = nlohmann::json::array();
+    for (const auto& h : s.half_planes)
+      planes.push_back({Rounded(h.point.x()), Rounded(h.point.y()), Rounded(h.normal.x()), Rounded(h.normal.y()),
+                        Rounded(h.clearance)});
+    solves["half_planes"].push_back(std::move(planes));
   }
   const JointTrace& joints = result.trace.joints;
   if (!joints.samples.empty()) {  // full-body walkers: columns per joint, thinned like the path
@@ -95,6 +112,19 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
     out["t"] = nlohmann::json::array();
     out["position_rad"] = nlohmann::json::array();
     out["torque_nm"] = nlohmann::json::array();
+    const bool bodies = !joints.bodies.empty();
+    if (bodies) {
+      out["bodies"] = joints.bodies;
+      out["shapes"] = nlohmann::json::array();
+      for (const BodyShape& shape : joints.shapes)
+        out["shapes"].push_back({{"body", shape.body},
+                                 {"type", shape.type},
+                                 {"size", shape.size},
+                                 {"position", shape.position},
+                                 {"quaternion", shape.quaternion},
+                                 {"rgba", shape.rgba}});
+      out["body_poses"] = nlohmann::json::array();
+    }
     double next_joint = -std::numeric_limits<double>::infinity();
     for (const auto& s : joints.samples) {
       if (s.time < next_joint - 1e-9) continue;
@@ -102,6 +132,11 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
       out["t"].push_back(s.time);
       out["position_rad"].push_back(s.positions);
       out["torque_nm"].push_back(s.torques);
+      if (bodies) {
+        nlohmann::json poses = nlohmann::json::array();
+        for (double v : s.body_poses) poses.push_back(Rounded(v));
+        out["body_poses"].push_back(std::move(poses));
+      }
     }
   }
   return json.dump();  // compact: evaluations keep hundreds of these

@@ -9,7 +9,9 @@
 
 namespace carrot {
 
-inline constexpr int kTrajectoryFormatVersion = 1;
+// 2 added each step's occupancy grid, each solve's planned footsteps and CBF half-planes, and
+// the full-body walker's body poses.
+inline constexpr int kTrajectoryFormatVersion = 2;
 
 // `path_dt` > 0 keeps one CoM path sample per that many seconds (and the last one); 0 keeps all.
 std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenario, double path_dt = 0.0);

@@ -2,6 +2,7 @@
 // A walker executes footsteps: the embedded LIP simulator (sim/lip_walker.h) or the MuJoCo
 // full body (body/mujoco_walker.h).
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,10 +27,23 @@ struct JointSample {
   double time = 0.0;              // s since reset
   std::vector<double> positions;  // rad, in the order of JointTrace::names
   std::vector<double> torques;    // N m
+  std::vector<double> body_poses; // 7 per body of JointTrace::bodies: x y z (m), qw qx qy qz (world)
+};
+// One solid of a full-body walker, in its body's frame (MuJoCo's geom conventions: `size` holds
+// half-sizes for boxes, radius and half-length for capsules and cylinders, radius for spheres).
+struct BodyShape {
+  int body = 0;                            // index into JointTrace::bodies
+  std::string type;                        // box, sphere, capsule, cylinder or ellipsoid
+  std::array<double, 3> size{};            // m
+  std::array<double, 3> position{};        // in the body frame, m
+  std::array<double, 4> quaternion{1, 0, 0, 0};  // w x y z, in the body frame
+  std::array<double, 4> rgba{0.5, 0.5, 0.5, 1};
 };
 struct JointTrace {
   std::vector<std::string> names;
   std::vector<JointSample> samples;
+  std::vector<std::string> bodies;  // the bodies whose poses JointSample::body_poses holds
+  std::vector<BodyShape> shapes;    // how to draw them
 };
 
 class Walker {
