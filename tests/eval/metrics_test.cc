@@ -28,6 +28,28 @@ TEST(Metrics, SuccessRateAndStdOverTrials) {
   EXPECT_NEAR(s.mean_success_time_s, 14.0, 1e-12);
 }
 
+// A full-body episode that succeeded only by landing on the last usable plan would have fallen
+// under the LIP walker's rule (SPEC 7).
+TEST(Metrics, SuccessUnderTheLipRuleLeavesOutRecoveredTouchdowns) {
+  std::vector<EpisodeResult> episodes = {
+      Episode("a", 0, Outcome::kSuccess, 10, 100), Episode("b", 0, Outcome::kSuccess, 20, 80),
+      Episode("a", 1, Outcome::kSuccess, 12, 90), Episode("b", 1, Outcome::kFall, 5, -70)};
+  episodes[1].fallback_touchdowns = 2;  // trial 0: 2 successes, one of them recovered
+  episodes[3].fallback_touchdowns = 1;  // a fall with one recovered touchdown before it
+  episodes[2].fallback_steps = 3;       // steps begun on the last plan, landed on a fresh footstep: no fall
+  const Summary s = Summarise(episodes, "x", "suite");
+  EXPECT_NEAR(s.success_rate.mean, 0.75, 1e-12);
+  EXPECT_EQ(s.successes_lip_rule, 2);
+  EXPECT_NEAR(s.success_rate_lip_rule.mean, 0.5, 1e-12);  // trials: 1 of 2, 1 of 2
+  EXPECT_NEAR(s.success_rate_lip_rule.std, 0.0, 1e-12);
+  EXPECT_EQ(s.fallback_touchdowns, 3);
+  EXPECT_NEAR(s.recovered_touchdowns_per_episode, 0.75, 1e-12);
+  // Without recoveries (the LIP walker) the two rates agree.
+  for (auto& e : episodes) e.fallback_touchdowns = 0;
+  const Summary lip = Summarise(episodes, "x", "suite");
+  EXPECT_NEAR(lip.success_rate_lip_rule.mean, lip.success_rate.mean, 1e-12);
+}
+
 TEST(Metrics, TimeRatioOnlyOverJointlySolvedScenarios) {
   const std::vector<EpisodeResult> method = {Episode("a", 0, Outcome::kSuccess, 12, 0),
                                              Episode("b", 0, Outcome::kSuccess, 30, 0),

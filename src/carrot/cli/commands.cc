@@ -33,17 +33,25 @@ std::string Percent(const MeanStd& rate) {
   return text;
 }
 
-std::string SummaryTable(const Summary& s) {
+// `full_body`: also the success under the LIP walker's fall rule and the recovered touchdowns.
+std::string SummaryTable(const Summary& s, bool full_body) {
   char text[1024];
   std::snprintf(text, sizeof(text),
                 "| planner | suite | trials | success %% | reward | collisions | falls | time-outs | mean steps | "
-                "mean time to goal s | MPC solve us |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|\n"
-                "| %s | %s | %d | %s | %.2f +- %.2f | %d | %d | %d | %.1f | %.1f | %.1f |\n",
+                "mean time to goal s | MPC solve us |%s\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|%s\n"
+                "| %s | %s | %d | %s | %.2f +- %.2f | %d | %d | %d | %.1f | %.1f | %.1f |",
+                full_body ? " success % (LIP rule) | recovered touchdowns / episode |" : "", full_body ? "---|---|" : "",
                 s.planner.c_str(), s.suite.c_str(), s.trials, Percent(s.success_rate).c_str(),
                 s.accumulated_reward.mean, s.accumulated_reward.std, s.collisions, s.falls, s.timeouts, s.mean_steps,
                 s.mean_success_time_s, s.solve_us.mean);
-  return text;
+  std::string table = text;
+  if (full_body) {
+    std::snprintf(text, sizeof(text), " %s | %.2f |", Percent(s.success_rate_lip_rule).c_str(),
+                  s.recovered_touchdowns_per_episode);
+    table += text;
+  }
+  return table + "\n";
 }
 
 // Replays trial 0 of `scenario` on one MuJoCo walker that renders as it goes.
@@ -206,7 +214,7 @@ void AddRunCommand(CLI::App& app) {
     if (o->json) {
       std::cout << json << std::endl;
     } else {
-      std::cout << SummaryTable(summary);
+      std::cout << SummaryTable(summary, o->walker != "lip");
     }
   });
 }

@@ -280,15 +280,20 @@ std::string EvaluationMarkdown(const Evaluation& e) {
   for (const auto& suite : e.suites) {
     const bool with_paper = suite.name == "train" || suite.name == "unseen";
     out << "\n## " << SuiteTitle(suite, e.trials) << "\n\n";
+    // Full-body walkers: the episodes' success under the LIP walker's fall rule and the recovered
+    // touchdowns that make the difference, so the two walkers compare like for like.
+    const bool full_body = e.walker != "lip";
     out << "| method | success % | accumulated reward | time ratio | collisions | falls | time-outs | mean steps |";
+    if (full_body) out << " success % (LIP rule) | recovered touchdowns / episode |";
     if (with_paper) out << " paper success % | paper reward |";
-    out << "\n|---|---|---|---|---|---|---|---|" << (with_paper ? "---|---|" : "") << "\n";
+    out << "\n|---|---|---|---|---|---|---|---|" << (full_body ? "---|---|" : "") << (with_paper ? "---|---|" : "")
+        << "\n";
     for (const auto& method : e.methods) {
       const MethodResult* r = e.Find(method.name, suite.name);
       if (r == nullptr) continue;
       out << "| " << method.name << " | ";
       if (!r->ok()) {
-        out << "failed | - | - | - | - | - | - |";
+        out << "failed | - | - | - | - | - | - |" << (full_body ? " - | - |" : "");
       } else {
         const Summary& s = r->summary;
         std::string ratio = "-";
@@ -300,6 +305,9 @@ std::string EvaluationMarkdown(const Evaluation& e) {
         out << Format("%.1f +- %.1f", 100.0 * s.success_rate.mean, 100.0 * s.success_rate.std) << " | "
             << Format("%.2f +- %.2f", s.accumulated_reward.mean, s.accumulated_reward.std) << " | " << ratio << " | "
             << s.collisions << " | " << s.falls << " | " << s.timeouts << " | " << Format("%.1f", s.mean_steps) << " |";
+        if (full_body)
+          out << " " << Format("%.1f +- %.1f", 100.0 * s.success_rate_lip_rule.mean, 100.0 * s.success_rate_lip_rule.std)
+              << " | " << Format("%.2f", s.recovered_touchdowns_per_episode) << " |";
       }
       if (with_paper) {
         const auto row = PaperResults().find(method.name);

@@ -50,7 +50,11 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
     steps += e.steps;
     time += e.time_s;
     switch (e.outcome) {
-      case Outcome::kSuccess: ++summary.successes; success_time += e.time_s; break;
+      case Outcome::kSuccess:
+        ++summary.successes;
+        summary.successes_lip_rule += e.fallback_touchdowns == 0;
+        success_time += e.time_s;
+        break;
       case Outcome::kCollision: ++summary.collisions; break;
       case Outcome::kFall: ++summary.falls; break;
       case Outcome::kTimeout: ++summary.timeouts; break;
@@ -68,21 +72,25 @@ Summary Summarise(const std::vector<EpisodeResult>& episodes, const std::string&
     plan_squares += e.plan_us_squares;
   }
   summary.trials = static_cast<int>(by_trial.size());
-  std::vector<double> trial_success, trial_reward;
+  std::vector<double> trial_success, trial_success_lip_rule, trial_reward;
   for (const auto& [trial, list] : by_trial) {
-    double successes = 0.0, reward = 0.0;
+    double successes = 0.0, successes_lip_rule = 0.0, reward = 0.0;
     for (const auto* e : list) {
       successes += e->outcome == Outcome::kSuccess ? 1.0 : 0.0;
+      successes_lip_rule += e->outcome == Outcome::kSuccess && e->fallback_touchdowns == 0 ? 1.0 : 0.0;
       reward += e->reward;
     }
     trial_success.push_back(successes / list.size());
+    trial_success_lip_rule.push_back(successes_lip_rule / list.size());
     trial_reward.push_back(reward / list.size());
   }
   summary.success_rate = ComputeMeanStd(trial_success);
+  summary.success_rate_lip_rule = ComputeMeanStd(trial_success_lip_rule);
   summary.accumulated_reward.mean = ComputeMeanStd(rewards).mean;
   summary.accumulated_reward.std = ComputeMeanStd(trial_reward).std;
   summary.reward_episode_std = ComputeMeanStd(rewards).std;
   if (!episodes.empty()) {
+    summary.recovered_touchdowns_per_episode = static_cast<double>(summary.fallback_touchdowns) / episodes.size();
     summary.mean_steps = steps / episodes.size();
     summary.mean_time_s = time / episodes.size();
   }

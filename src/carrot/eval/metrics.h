@@ -38,7 +38,13 @@ struct Summary {
   int solves_relaxed = 0;
   int solves_infeasible = 0;
   int fallback_steps = 0;            // full-body walkers: steps begun on the last usable plan
-  int fallback_touchdowns = 0;       // and touchdowns on it (EpisodeResult)
+  int fallback_touchdowns = 0;       // and touchdowns on it (EpisodeResult): recovered touchdowns
+  double recovered_touchdowns_per_episode = 0.0;  // fallback_touchdowns / episodes
+  // The success the episodes would have under the LIP walker's rule (SPEC 7: a touchdown without
+  // a usable footstep is a fall): successes with no recovered touchdown. Equal to success_rate
+  // for the LIP walker, which never recovers one.
+  int successes_lip_rule = 0;
+  MeanStd success_rate_lip_rule;
   // Diagnostics (EpisodeDiagnostics): why one method scores more than another.
   // goal .. obstacle: per-step means over every step; total: the mean per-step reward without R_F
   // (w . terms); terminal: the mean R_F per episode.

@@ -59,6 +59,9 @@ std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes
   json["mpc_solves_infeasible"] = s.solves_infeasible;
   json["fallback_steps"] = s.fallback_steps;
   json["fallback_touchdowns"] = s.fallback_touchdowns;
+  json["recovered_touchdowns_per_episode"] = s.recovered_touchdowns_per_episode;
+  json["success_rate_lip_rule"] = s.success_rate_lip_rule.mean;
+  json["success_rate_lip_rule_std"] = s.success_rate_lip_rule.std;
   json["planner_call_us_mean"] = s.plan_us.mean;
   json["planner_call_us_std"] = s.plan_us.std;
   json["planner_calls"] = s.plan_calls;
