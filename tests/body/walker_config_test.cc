@@ -52,5 +52,20 @@ TEST(WalkerConfig, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(missing.status().message().find("no/such/walker.yaml"), std::string::npos);
 }
 
+// Fuzz finding (fuzz/fuzz_walker_config.cc): a model path with a quote was written unescaped,
+// so the printed settings read back as another path; a path with a line break was accepted.
+TEST(WalkerConfig, ModelPathsReadBackAndControlCharactersAreRefused) {
+  MujocoWalkerParams quoted;
+  quoted.model_path = "models/\"odd\" \\ name.xml";
+  const auto loaded = LoadMujocoWalkerConfig(Write("quoted.yaml", MujocoWalkerConfigYaml(quoted)), MujocoWalkerParams{});
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  EXPECT_EQ(loaded->model_path, quoted.model_path);
+
+  const auto broken = LoadMujocoWalkerConfig(Write("newline.yaml", "model: \"a\\nb.xml\"\n"), MujocoWalkerParams{});
+  ASSERT_FALSE(broken.ok());
+  EXPECT_NE(broken.status().message().find("newline.yaml: model: control character"), std::string::npos)
+      << broken.status().message();
+}
+
 }  // namespace
 }  // namespace carrot

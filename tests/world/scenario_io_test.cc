@@ -358,6 +358,20 @@ TEST(ScenarioIoErrorTest, GoalInsideAnObstacle) {
   EXPECT_CONTAINS(message, "goal lies inside");
 }
 
+// Fuzz finding (fuzz/fuzz_scenario.cc): a name with a NUL byte was accepted, and the name
+// becomes file names (WriteSuite, a run's trajectories).
+TEST(ScenarioIoErrorTest, NameUnusableAsAFileName) {
+  constexpr char kNul[] = "name: \x9e\0rin-10\nstart: {x: 0.0, y: 0.0}\ngoal: {x: 7.3, y: 2.8}\n";
+  const std::string nul = ErrorOf(std::string(kNul, sizeof(kNul) - 1));
+  EXPECT_CONTAINS(nul, "bad_scenario.yaml: name: control character");
+  for (const std::string name : {"a/b", "..", "''", "\"tab\\there\"", "[1, 2]"}) {
+    const std::string message = ErrorOf("name: " + name + "\nstart: [0, 0]\ngoal: [5, 5]\n");
+    EXPECT_CONTAINS(message, "bad_scenario.yaml: name: ");
+  }
+  EXPECT_CONTAINS(ErrorOf("- name: ok\n  start: [0, 0]\n  goal: [5, 5]\n- name: x/y\n  start: [0, 0]\n  goal: [5, 5]\n"),
+                  "bad_scenario.yaml: [1].name: must be usable as a file name");
+}
+
 TEST(ScenarioIoErrorTest, FieldGivenTwice) {
   const std::string twice = ErrorOf("start: {x: 0.0, y: 0.0}\ngoal: {x: 5.0, y: 1.0}\ngoal: {x: 6.0, y: 1.0}\n");
   EXPECT_CONTAINS(twice, "bad_scenario.yaml");

@@ -88,8 +88,7 @@ StatusOr<MujocoWalkerParams> LoadMujocoWalkerConfig(const std::string& path, con
       params.*field.member = value;
     }
     if (const YAML::Node node = root["model"]) {
-      if (!node.IsScalar()) yaml::Fail("model", "expected a file name");
-      params.model_path = node.Scalar();
+      params.model_path = yaml::Text(node, "model");
     }
   } catch (const yaml::FieldError& error) {
     return Status::Error(path + ": " + error.entry + ": " + error.problem);
@@ -103,7 +102,7 @@ std::string MujocoWalkerConfigYaml(const MujocoWalkerParams& params) {
   std::ostringstream out;
   out.precision(12);
   out << "# carrot MuJoCo walker settings (docs/mujoco.md); every key is optional.\n";
-  out << "model: \"" << params.model_path << "\"  # MJCF file; empty: the embedded carrot biped\n";
+  out << "model: " << yaml::Quoted(params.model_path) << "  # MJCF file; empty: the embedded carrot biped\n";
   for (const Field& field : Fields()) {
     out << field.key << ": " << params.*field.member << "  # " << field.unit << ", " << Interval(field) << "\n";
   }

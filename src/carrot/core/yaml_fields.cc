@@ -1,5 +1,6 @@
 #include "carrot/core/yaml_fields.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace carrot::yaml {
@@ -39,6 +40,23 @@ double Number(const YAML::Node& node, const std::string& entry) {
   }
   if (!std::isfinite(value)) Fail(entry, "non-finite number");
   return value;
+}
+
+std::string Text(const YAML::Node& node, const std::string& entry) {
+  if (!node.IsScalar()) Fail(entry, "expected a text");
+  const std::string& text = node.Scalar();
+  if (std::any_of(text.begin(), text.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+    Fail(entry, "control character in the text");
+  return text;
+}
+
+std::string Quoted(const std::string& text) {
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
 }
 
 }  // namespace carrot::yaml

@@ -23,5 +23,10 @@ void RefuseUnknownKeys(const YAML::Node& node, const std::string& entry, const s
 YAML::Node Require(const YAML::Node& node, const std::string& key, const std::string& entry);
 // A finite number.
 double Number(const YAML::Node& node, const std::string& entry);
+// A scalar's text, refusing control characters (line breaks, NUL) that no name or path holds.
+std::string Text(const YAML::Node& node, const std::string& entry);
+
+// `text` as a double-quoted YAML scalar that reads back as `text` (quotes and backslashes escaped).
+std::string Quoted(const std::string& text);
 
 }  // namespace carrot::yaml

@@ -72,11 +72,19 @@ Obstacle ParseObstacle(const YAML::Node& node, const std::string& entry) {
   return obstacle.value();
 }
 
+// A scenario's name names its files (WriteSuite's <name>.yaml, the run's trajectories).
+std::string Name(const YAML::Node& node, const std::string& entry) {
+  const std::string name = yaml::Text(node, entry);
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+    Fail(entry, "must be usable as a file name (not empty, no '/')");
+  return name;
+}
+
 Scenario ParseOne(const YAML::Node& node, const std::string& entry, const std::string& default_name) {
   if (!node.IsMap()) Fail(entry.empty() ? "document" : entry, "expected a scenario map (name, start, goal, obstacles)");
   RefuseUnknownKeys(node, entry, {"name", "start", "goal", "obstacles"});
   Scenario scenario;
-  scenario.name = node["name"] ? node["name"].as<std::string>() : default_name;
+  scenario.name = node["name"] ? Name(node["name"], Join(entry, "name")) : default_name;
   const YAML::Node start = Require(node, "start", entry);
   scenario.start = Point(start, Join(entry, "start"), /*allow_heading=*/true);
   if (start.IsMap() && start["heading"])
@@ -107,13 +115,7 @@ std::string NameText(const std::string& name) {
   const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
     return std::isalnum(c) || c == '-' || c == '_' || c == '.';
   }) && !std::isdigit(static_cast<unsigned char>(name.front())) && name.front() != '-' && name.front() != '.';
-  if (plain) return name;
-  std::string quoted = "\"";
-  for (char c : name) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
-  }
-  return quoted + "\"";
+  return plain ? name : yaml::Quoted(name);
 }
 
 std::string PairText(const Eigen::Vector2d& v) { return "[" + Num(v.x()) + ", " + Num(v.y()) + "]"; }
