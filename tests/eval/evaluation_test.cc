@@ -108,6 +108,37 @@ TEST(Evaluation, RunJsonRoundTripsTheEpisodes) {
   EXPECT_FALSE(ParseRunJson("not json", "run.json").ok());
 }
 
+// Fuzz findings (fuzz/fuzz_run_json.cc): a seed of 1.37572e+20 was converted to uint64_t and a
+// trial of 1e300 to int (undefined behaviour), a non-text planner threw out of ParseRunJson,
+// and negative steps, times and counts were accepted. Each is now refused, naming the field.
+TEST(Evaluation, RunJsonRefusesFieldsNoRunWrites) {
+  auto message = [](const std::string& text) {
+    const auto parsed = ParseRunJson(text, "run.json");
+    EXPECT_FALSE(parsed.ok()) << text;
+    return parsed.ok() ? std::string() : parsed.status().message();
+  };
+  auto episode = [](const std::string& field, const std::string& value) {
+    nlohmann::json item = nlohmann::json::parse(
+        R"({"scenario": "a", "trial": 0, "outcome": "success", "steps": 3, "time_s": 1.2, "reward": 5})");
+    item[field] = nlohmann::json::parse(value);
+    return nlohmann::json{{"episodes", {item}}}.dump();
+  };
+  EXPECT_EQ(message(R"({"planner": 5, "episodes": []})"), "run.json: field 'planner' is not a text");
+  EXPECT_EQ(message(episode("trial", "1e300")), "run.json: episodes[0]: field 'trial' must be an integer >= 0");
+  EXPECT_EQ(message(episode("steps", "-3")), "run.json: episodes[0]: field 'steps' must be an integer >= 0");
+  EXPECT_EQ(message(episode("steps", "2147483648")), "run.json: episodes[0]: field 'steps' must be an integer >= 0");
+  EXPECT_EQ(message(episode("time_s", "-1.5")), "run.json: episodes[0]: field 'time_s' must be a finite number >= 0");
+  EXPECT_EQ(message(episode("mpc_solves", "-1")), "run.json: episodes[0]: field 'mpc_solves' must be an integer >= 0");
+  EXPECT_EQ(message(episode("seed", "-7")), "run.json: episodes[0]: field 'seed' must be an integer >= 0");
+  EXPECT_EQ(message(episode("seed", "1.37572e+20")), "run.json: episodes[0]: field 'seed' must be an integer >= 0");
+  EXPECT_EQ(message(episode("reward", "\"x\"")), "run.json: episodes[0]: field 'reward' must be a finite number");
+  EXPECT_EQ(message(episode("reward_terms", "[1]")),
+            "run.json: episodes[0]: field 'reward_terms' must be an object");
+  EXPECT_EQ(message(episode("scenario", "{}")), "run.json: episodes[0]: field 'scenario' must be a text");
+  EXPECT_TRUE(ParseRunJson(episode("min_clearance_m", "null"), "run.json").ok());
+  EXPECT_TRUE(ParseRunJson(episode("min_clearance_m", "-0.2"), "run.json").ok());  // inside an obstacle
+}
+
 TEST(Evaluation, TablesShowRatiosAgainstTheReferenceAndFailedMethods) {
   Evaluation e;
   e.date = "2026-12-13 00:00 UTC";

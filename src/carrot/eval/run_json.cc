@@ -1,16 +1,40 @@
 #include "carrot/eval/run_json.h"
 
+#include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 namespace carrot {
 namespace {
 
-// Infinite values (e.g. the clearance of an obstacle-free episode) are written as null.
-double NumberOr(const nlohmann::json& item, const char* key, double fallback) {
-  if (!item.contains(key)) return fallback;
-  if (item[key].is_null()) return std::numeric_limits<double>::infinity();
-  return item[key].get<double>();
+// A field of an episode with the wrong type or a value no run writes.
+struct BadField {
+  std::string field;
+  std::string problem;
+};
+
+// An integer in [0, 2^31) (counts, the trial, steps); absent: 0.
+int Count(const nlohmann::json& item, const char* key) {
+  if (!item.contains(key)) return 0;
+  const nlohmann::json& value = item[key];
+  if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > std::numeric_limits<int>::max())
+    throw BadField{key, "must be an integer >= 0"};
+  return static_cast<int>(value.get<int64_t>());
+}
+
+// A finite number (>= 0 when `non_negative`); absent: 0.
+double Real(const nlohmann::json& item, const char* key, bool non_negative) {
+  if (!item.contains(key)) return 0.0;
+  const nlohmann::json& value = item[key];
+  if (!value.is_number() || !std::isfinite(value.get<double>()) || (non_negative && value.get<double>() < 0.0))
+    throw BadField{key, non_negative ? "must be a finite number >= 0" : "must be a finite number"};
+  return value.get<double>();
+}
+
+std::string Text(const nlohmann::json& item, const char* key) {
+  if (!item.contains(key)) return "";
+  if (!item[key].is_string()) throw BadField{key, "must be a text"};
+  return item[key].get<std::string>();
 }
 
 // The five shaping terms, and R_F when `with_terminal`.
@@ -23,13 +47,14 @@ nlohmann::json TermsJson(const RewardTerms& t, bool with_terminal) {
 
 // The inverse of TermsJson; absent fields read as 0.
 RewardTerms TermsFromJson(const nlohmann::json& json) {
+  if (!json.is_object()) throw BadField{"reward_terms", "must be an object"};
   RewardTerms t;
-  t.goal = json.value("goal", 0.0);
-  t.heading = json.value("heading", 0.0);
-  t.action = json.value("action", 0.0);
-  t.velocity = json.value("velocity", 0.0);
-  t.obstacle = json.value("obstacle", 0.0);
-  t.terminal = json.value("terminal", 0.0);
+  t.goal = Real(json, "goal", false);
+  t.heading = Real(json, "heading", false);
+  t.action = Real(json, "action", false);
+  t.velocity = Real(json, "velocity", false);
+  t.obstacle = Real(json, "obstacle", false);
+  t.terminal = Real(json, "terminal", false);
   return t;
 }
 
@@ -109,6 +134,8 @@ StatusOr<std::vector<EpisodeResult>> ParseRunJson(const std::string& text, const
   if (json.is_discarded() || !json.is_object()) return Status::Error(source + ": not a JSON object");
   if (!json.contains("episodes") || !json["episodes"].is_array())
     return Status::Error(source + ": field 'episodes' is missing or not a list");
+  if (json.contains("planner") && !json["planner"].is_string())
+    return Status::Error(source + ": field 'planner' is not a text");
   std::vector<EpisodeResult> episodes;
   const std::string planner = json.value("planner", "");
   int index = 0;
@@ -119,44 +146,49 @@ StatusOr<std::vector<EpisodeResult>> ParseRunJson(const std::string& text, const
       if (!item.contains(field)) return Status::Error(where + ": field '" + field + "' is missing");
     EpisodeResult e;
     try {
-      e.scenario = item["scenario"].get<std::string>();
+      e.scenario = Text(item, "scenario");
       e.planner = planner;
-      e.trial = item["trial"].get<int>();
-      e.seed = item.value("seed", uint64_t{0});
-      const auto outcome = OutcomeFromName(item["outcome"].get<std::string>());
+      e.trial = Count(item, "trial");
+      if (item.contains("seed")) {
+        if (!item["seed"].is_number_unsigned()) throw BadField{"seed", "must be an integer >= 0"};
+        e.seed = item["seed"].get<uint64_t>();
+      }
+      const auto outcome = OutcomeFromName(Text(item, "outcome"));
       if (!outcome) return Status::Error(where + ": field 'outcome' is not success|collision|fall|timeout");
       e.outcome = *outcome;
-      e.steps = item["steps"].get<int>();
-      e.time_s = item["time_s"].get<double>();
-      e.reward = item["reward"].get<double>();
-      e.min_clearance = NumberOr(item, "min_clearance_m", 0.0);
-      e.solves = item.value("mpc_solves", 0);
-      e.solves_relaxed = item.value("mpc_relaxed", 0);
-      e.solves_infeasible = item.value("mpc_infeasible", 0);
-      e.solves_failed = item.value("mpc_failed", 0);
-      e.solves_not_converged = item.value("mpc_not_converged", 0);
-      e.fallback_steps = item.value("fallback_steps", 0);
-      e.fallback_touchdowns = item.value("fallback_touchdowns", 0);
-      e.solve_us_mean = item.value("mpc_solve_us_mean", 0.0);
-      e.solve_us_max = item.value("mpc_solve_us_max", 0.0);
-      e.solve_us_squares = item.value("mpc_solve_us_squares", 0.0);
-      e.plan_calls = item.value("planner_calls", 0);
-      e.plan_us_sum = item.value("planner_call_us_sum", 0.0);
-      e.plan_us_squares = item.value("planner_call_us_squares", 0.0);
+      e.steps = Count(item, "steps");
+      e.time_s = Real(item, "time_s", true);
+      e.reward = Real(item, "reward", false);
+      // Infinite clearances (an obstacle-free episode) are written as null.
+      const bool infinite = item.contains("min_clearance_m") && item["min_clearance_m"].is_null();
+      e.min_clearance = infinite ? std::numeric_limits<double>::infinity() : Real(item, "min_clearance_m", false);
+      e.solves = Count(item, "mpc_solves");
+      e.solves_relaxed = Count(item, "mpc_relaxed");
+      e.solves_infeasible = Count(item, "mpc_infeasible");
+      e.solves_failed = Count(item, "mpc_failed");
+      e.solves_not_converged = Count(item, "mpc_not_converged");
+      e.fallback_steps = Count(item, "fallback_steps");
+      e.fallback_touchdowns = Count(item, "fallback_touchdowns");
+      e.solve_us_mean = Real(item, "mpc_solve_us_mean", true);
+      e.solve_us_max = Real(item, "mpc_solve_us_max", true);
+      e.solve_us_squares = Real(item, "mpc_solve_us_squares", true);
+      e.plan_calls = Count(item, "planner_calls");
+      e.plan_us_sum = Real(item, "planner_call_us_sum", true);
+      e.plan_us_squares = Real(item, "planner_call_us_squares", true);
       // Diagnostics: absent from runs written before they existed (then zero).
       EpisodeDiagnostics& d = e.diagnostics;
       if (item.contains("reward_terms")) {
         d.term_sums = TermsFromJson(item["reward_terms"]);
         d.term_sums.total = e.reward;
       }
-      d.discounted_return = item.value("discounted_return", 0.0);
-      d.path_length = item.value("path_length_m", 0.0);
-      d.straight_line = item.value("straight_line_m", 0.0);
-      d.turn_rate_change_sum = item.value("turn_rate_change_sum", 0.0);
-      d.direction_change_sum = item.value("direction_change_sum", 0.0);
-      d.steering_changes = item.value("steering_changes", 0);
-    } catch (const nlohmann::json::exception&) {
-      return Status::Error(where + ": a field has the wrong type");
+      d.discounted_return = Real(item, "discounted_return", false);
+      d.path_length = Real(item, "path_length_m", true);
+      d.straight_line = Real(item, "straight_line_m", true);
+      d.turn_rate_change_sum = Real(item, "turn_rate_change_sum", true);
+      d.direction_change_sum = Real(item, "direction_change_sum", true);
+      d.steering_changes = Count(item, "steering_changes");
+    } catch (const BadField& bad) {
+      return Status::Error(where + ": field '" + bad.field + "' " + bad.problem);
     }
     episodes.push_back(std::move(e));
   }
