@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 #include <torch/torch.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "carrot/learn/networks.h"
@@ -16,20 +18,53 @@ Policy::Policy(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Policy::~Policy() = default;
 
 namespace {
+
+// Network sizes a policy file may ask for: well above every trained network (channels 4-8,
+// widths 64-128), well below what would exhaust memory when the actor is built from them.
+constexpr int kMaxChannels = 64;
+constexpr int kMaxWidth = 1024;
+constexpr int kMaxStride = 8;       // the 64-cell grid still leaves one cell after three poolings
+constexpr double kMaxLogStd = 20.0;  // |log_std| bound; exp(20) is already no policy's spread
+
+int IntIn(const nlohmann::json& value, const std::string& key, int low, int high) {
+  if (!value.is_number_integer() || value.get<int64_t>() < low || value.get<int64_t>() > high)
+    throw std::runtime_error("network '" + key + "' must be an integer in [" + std::to_string(low) + ", " +
+                             std::to_string(high) + "]");
+  return static_cast<int>(value.get<int64_t>());
+}
+
+std::array<int, 3> ThreeIn(const nlohmann::json& json, const std::string& key, int low, int high) {
+  const nlohmann::json& value = json.at(key);
+  if (!value.is_array() || value.size() != 3) throw std::runtime_error("network '" + key + "' must list 3 integers");
+  return {IntIn(value[0], key, low, high), IntIn(value[1], key, low, high), IntIn(value[2], key, low, high)};
+}
+
+double LogStd(const nlohmann::json& json, const std::string& key) {
+  const nlohmann::json& value = json.at(key);
+  if (!value.is_number() || !(std::abs(value.get<double>()) <= kMaxLogStd))
+    throw std::runtime_error("network '" + key + "' must be a number in [-20, 20]");
+  return value.get<double>();
+}
+
+// The file's network description, refusing sizes outside the bounds above.
 NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
+  if (!json.is_object()) throw std::runtime_error("network description is not a JSON object");
   NetworkConfig c;
-  c.channels = json.at("channels").get<std::array<int, 3>>();
-  c.first_stride = json.at("first_stride").get<int>();
-  c.encoder_hidden = json.at("encoder_hidden").get<int>();
-  c.features = json.at("features").get<int>();
-  c.hidden = json.at("hidden").get<std::array<int, 3>>();
-  c.log_std_min = json.at("log_std_min").get<double>();
-  c.log_std_max = json.at("log_std_max").get<double>();
-  c.scalar_inputs = json.value("scalar_inputs", kScalarCountV1);  // absent: observation version 1
+  c.channels = ThreeIn(json, "channels", 1, kMaxChannels);
+  c.first_stride = IntIn(json.at("first_stride"), "first_stride", 1, kMaxStride);
+  c.encoder_hidden = IntIn(json.at("encoder_hidden"), "encoder_hidden", 1, kMaxWidth);
+  c.features = IntIn(json.at("features"), "features", 1, kMaxWidth);
+  c.hidden = ThreeIn(json, "hidden", 1, kMaxWidth);
+  c.log_std_min = LogStd(json, "log_std_min");
+  c.log_std_max = LogStd(json, "log_std_max");
+  if (!(c.log_std_min < c.log_std_max)) throw std::runtime_error("network 'log_std_min' must be below 'log_std_max'");
+  c.scalar_inputs = json.contains("scalar_inputs") ? IntIn(json["scalar_inputs"], "scalar_inputs", 0, kScalarCount)
+                                                   : kScalarCountV1;  // absent: observation version 1
   if (c.scalar_inputs != kScalarCountV1 && c.scalar_inputs != kScalarCount)
     throw std::runtime_error("network 'scalar_inputs' must be 11 or 14, is " + std::to_string(c.scalar_inputs));
   return c;
 }
+
 }  // namespace
 
 StatusOr<std::unique_ptr<Policy>> Policy::Load(const std::filesystem::path& path) {
@@ -57,6 +92,10 @@ StatusOr<std::unique_ptr<Policy>> Policy::Load(const std::filesystem::path& path
     archive.read("actor", actor);
     impl->actor->load(actor);
     impl->actor->eval();
+    for (const auto& parameter : impl->actor->named_parameters()) {
+      if (!torch::isfinite(parameter.value()).all().item<bool>())
+        return Status::Error(name + ": policy parameter '" + parameter.key() + "' holds a non-finite number");
+    }
   } catch (const std::exception& e) {
     std::string what = e.what();
     what = what.substr(0, what.find('\n'));

@@ -7,6 +7,7 @@
 
 #include "carrot/core/atomic_file.h"
 #include "carrot/core/version.h"
+#include "carrot/learn/replay.h"
 
 namespace carrot::train {
 
@@ -97,12 +98,27 @@ void WriteWindow(torch::serialize::OutputArchive& archive, const OutcomeWindow& 
   archive.write("recent_reward", torch::tensor(reward, torch::kFloat64));
 }
 
-void ReadWindow(torch::serialize::InputArchive& archive, OutcomeWindow* window) {
+// A saved tensor as `dtype`, contiguous (a stored view may have any strides), `numel` long.
+torch::Tensor Column(const torch::Tensor& tensor, torch::ScalarType dtype, int64_t numel, const std::string& key) {
+  if (tensor.scalar_type() != dtype || tensor.numel() != numel)
+    throw std::runtime_error("'" + key + "' has the wrong type or length");
+  return tensor.contiguous();
+}
+
+bool AllFinite(const torch::Tensor& tensor) { return torch::isfinite(tensor).all().item<bool>(); }
+
+Status ReadWindow(torch::serialize::InputArchive& archive, const std::string& name, OutcomeWindow* window) {
   torch::Tensor success, reward;
   archive.read("recent_success", success);
   archive.read("recent_reward", reward);
+  const int64_t n = success.numel();
+  if (n > kWindow) return Status::Error(name + ": 'recent_success' holds more than " + std::to_string(kWindow) + " episodes");
+  success = Column(success, torch::kInt64, n, "recent_success");
+  reward = Column(reward, torch::kFloat64, n, "recent_reward");
+  if (!AllFinite(reward)) return Status::Error(name + ": 'recent_reward' holds a non-finite number");
   *window = OutcomeWindow{};
-  for (int64_t i = 0; i < success.numel(); ++i) window->Add(success[i].item<int64_t>() != 0, reward[i].item<double>());
+  for (int64_t i = 0; i < n; ++i) window->Add(success.data_ptr<int64_t>()[i] != 0, reward.data_ptr<double>()[i]);
+  return Status::Ok();
 }
 
 }  // namespace
@@ -150,20 +166,89 @@ Status LoadRunCheckpoint(const std::filesystem::path& path, const CheckpointKind
     if (!difference.empty()) {
       return Status::Error(name + ": checkpoint does not match this run's settings: " + difference);
     }
-    archive.read("episode", value);
-    counters->episode = value.toInt();
-    archive.read("env_steps", value);
-    counters->env_steps = value.toInt();
-    archive.read("updates", value);
-    counters->updates = value.toInt();
+    const std::pair<const char*, int64_t*> fields[] = {
+        {"episode", &counters->episode}, {"env_steps", &counters->env_steps}, {"updates", &counters->updates}};
+    for (const auto& [key, counter] : fields) {
+      archive.read(key, value);
+      *counter = value.toInt();
+      if (*counter < 0) return Status::Error(name + ": checkpoint counter '" + key + "' is negative");
+    }
     archive.read("rng", value);
     if (!rng->LoadState(value.toStringRef())) return Status::Error(name + ": corrupt RNG state");
-    ReadWindow(archive, &counters->window);
+    if (Status window = ReadWindow(archive, name, &counters->window); !window.ok()) return window;
     return read_rest(archive);
   } catch (const std::exception& e) {
     const std::string what = e.what();
     return Status::Error(name + ": corrupt or unreadable checkpoint (" + what.substr(0, what.find('\n')) + ")");
   }
+}
+
+void WriteReplayBuffer(torch::serialize::OutputArchive& archive, const learn::ReplayBuffer& buffer) {
+  const auto entries = buffer.Entries();
+  const int64_t n = static_cast<int64_t>(entries.size());
+  torch::Tensor scenario = torch::empty({n}, torch::kInt32), terminal = torch::empty({n}, torch::kUInt8);
+  torch::Tensor scalars = torch::empty({n, kScalarCount}, torch::kFloat64);
+  torch::Tensor next = torch::empty({n, kScalarCount}, torch::kFloat64);
+  torch::Tensor action = torch::empty({n, 2}, torch::kFloat32), reward_t = torch::empty({n}, torch::kFloat32);
+  for (int64_t i = 0; i < n; ++i) {
+    const auto& e = entries[i];
+    scenario[i] = e.scenario;
+    terminal[i] = e.terminal;
+    std::copy(e.scalars.begin(), e.scalars.end(), scalars.data_ptr<double>() + i * kScalarCount);
+    std::copy(e.next_scalars.begin(), e.next_scalars.end(), next.data_ptr<double>() + i * kScalarCount);
+    action.data_ptr<float>()[2 * i] = e.action[0];
+    action.data_ptr<float>()[2 * i + 1] = e.action[1];
+    reward_t.data_ptr<float>()[i] = e.reward;
+  }
+  archive.write("buffer_added", c10::IValue(buffer.added()));
+  archive.write("buffer_scenario", scenario);
+  archive.write("buffer_terminal", terminal);
+  archive.write("buffer_scalars", scalars);
+  archive.write("buffer_next_scalars", next);
+  archive.write("buffer_action", action);
+  archive.write("buffer_reward", reward_t);
+}
+
+Status ReadReplayBuffer(torch::serialize::InputArchive& archive, const std::string& name, int scenarios,
+                        learn::ReplayBuffer* buffer) {
+  c10::IValue value;
+  torch::Tensor scenario, terminal, scalars, next, action, reward_t;
+  archive.read("buffer_added", value);
+  const int64_t added = value.toInt();
+  archive.read("buffer_scenario", scenario);
+  archive.read("buffer_terminal", terminal);
+  archive.read("buffer_scalars", scalars);
+  archive.read("buffer_next_scalars", next);
+  archive.read("buffer_action", action);
+  archive.read("buffer_reward", reward_t);
+  const int64_t n = scenario.numel();
+  if (terminal.numel() != n || scalars.numel() != n * kScalarCount || next.numel() != n * kScalarCount ||
+      action.numel() != 2 * n || reward_t.numel() != n || added < n) {
+    return Status::Error(name + ": corrupt replay buffer (inconsistent lengths)");
+  }
+  scenario = Column(scenario, torch::kInt32, n, "buffer_scenario");
+  terminal = Column(terminal, torch::kUInt8, n, "buffer_terminal");
+  scalars = Column(scalars, torch::kFloat64, n * kScalarCount, "buffer_scalars");
+  next = Column(next, torch::kFloat64, n * kScalarCount, "buffer_next_scalars");
+  action = Column(action, torch::kFloat32, 2 * n, "buffer_action");
+  reward_t = Column(reward_t, torch::kFloat32, n, "buffer_reward");
+  if (n > 0 && (scenario.min().item<int32_t>() < 0 || scenario.max().item<int32_t>() >= scenarios))
+    return Status::Error(name + ": replay buffer scenario index outside the " + std::to_string(scenarios) + " scenarios");
+  if (n > 0 && terminal.max().item<uint8_t>() > 1) return Status::Error(name + ": replay buffer terminal flag is not 0 or 1");
+  if (!AllFinite(scalars) || !AllFinite(next) || !AllFinite(action) || !AllFinite(reward_t))
+    return Status::Error(name + ": replay buffer holds a non-finite number");
+  std::vector<learn::OnlineTransition> entries(static_cast<std::size_t>(n));
+  for (int64_t i = 0; i < n; ++i) {
+    auto& e = entries[i];
+    e.scenario = scenario.data_ptr<int32_t>()[i];
+    e.terminal = terminal.data_ptr<uint8_t>()[i];
+    std::copy_n(scalars.data_ptr<double>() + i * kScalarCount, kScalarCount, e.scalars.begin());
+    std::copy_n(next.data_ptr<double>() + i * kScalarCount, kScalarCount, e.next_scalars.begin());
+    e.action = {action.data_ptr<float>()[2 * i], action.data_ptr<float>()[2 * i + 1]};
+    e.reward = reward_t.data_ptr<float>()[i];
+  }
+  buffer->Restore(entries, added);
+  return Status::Ok();
 }
 
 }  // namespace carrot::train

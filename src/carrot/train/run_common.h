@@ -18,6 +18,10 @@ class InputArchive;
 class OutputArchive;
 }  // namespace torch::serialize
 
+namespace carrot::learn {
+class ReplayBuffer;
+}  // namespace carrot::learn
+
 namespace carrot::train {
 
 inline constexpr int kWindow = 100;  // episodes in the moving success rate and mean reward
@@ -62,6 +66,9 @@ struct CheckpointKind {
   const char* description;  // "carrot checkpoint"
 };
 
+// The SAC trainers' checkpoint (trainer.cc).
+inline constexpr CheckpointKind kCheckpoint{"carrot-checkpoint", 1, "carrot checkpoint"};
+
 // Writes a checkpoint atomically (temp file + rename): the part every trainer shares (kind,
 // config, counters, RNG state, outcome window) and what `write_rest` adds (learner, buffer).
 Status SaveRunCheckpoint(const std::filesystem::path& path, const CheckpointKind& kind, const std::string& config,
@@ -72,5 +79,12 @@ Status SaveRunCheckpoint(const std::filesystem::path& path, const CheckpointKind
 Status LoadRunCheckpoint(const std::filesystem::path& path, const CheckpointKind& kind, const std::string& config,
                          RunCounters* counters, DeterministicRng* rng,
                          const std::function<Status(torch::serialize::InputArchive&)>& read_rest);
+
+// The replay buffer in a checkpoint (keys buffer_*), in insertion order.
+void WriteReplayBuffer(torch::serialize::OutputArchive& archive, const learn::ReplayBuffer& buffer);
+// Reads it back into `buffer`, refusing what no run saves (inconsistent lengths, a scenario index
+// outside [0, scenarios), non-finite numbers, flags other than 0/1); `name` names the file.
+Status ReadReplayBuffer(torch::serialize::InputArchive& archive, const std::string& name, int scenarios,
+                        learn::ReplayBuffer* buffer);
 
 }  // namespace carrot::train

@@ -31,8 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr CheckpointKind kCheckpoint{"carrot-checkpoint", 1, "carrot checkpoint"};
-
 // Everything a run carries from one episode to the next.
 struct RunState : RunCounters {
   double update_credit = 0.0;
@@ -45,34 +43,12 @@ Status SaveCheckpoint(const fs::path& path, const std::string& config, const Run
     torch::serialize::OutputArchive sac;
     agent.Save(sac);
     archive.write("sac", sac);
-    const auto entries = buffer.Entries();
-    const int64_t n = static_cast<int64_t>(entries.size());
-    torch::Tensor scenario = torch::empty({n}, torch::kInt32), terminal = torch::empty({n}, torch::kUInt8);
-    torch::Tensor scalars = torch::empty({n, kScalarCount}, torch::kFloat64);
-    torch::Tensor next = torch::empty({n, kScalarCount}, torch::kFloat64);
-    torch::Tensor action = torch::empty({n, 2}, torch::kFloat32), reward_t = torch::empty({n}, torch::kFloat32);
-    for (int64_t i = 0; i < n; ++i) {
-      const auto& e = entries[i];
-      scenario[i] = e.scenario;
-      terminal[i] = e.terminal;
-      std::copy(e.scalars.begin(), e.scalars.end(), scalars.data_ptr<double>() + i * kScalarCount);
-      std::copy(e.next_scalars.begin(), e.next_scalars.end(), next.data_ptr<double>() + i * kScalarCount);
-      action.data_ptr<float>()[2 * i] = e.action[0];
-      action.data_ptr<float>()[2 * i + 1] = e.action[1];
-      reward_t.data_ptr<float>()[i] = e.reward;
-    }
-    archive.write("buffer_added", c10::IValue(buffer.added()));
-    archive.write("buffer_scenario", scenario);
-    archive.write("buffer_terminal", terminal);
-    archive.write("buffer_scalars", scalars);
-    archive.write("buffer_next_scalars", next);
-    archive.write("buffer_action", action);
-    archive.write("buffer_reward", reward_t);
+    WriteReplayBuffer(archive, buffer);
   });
 }
 
 Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState* state, learn::SacLearner& agent,
-                      learn::ReplayBuffer* buffer, DeterministicRng* rng) {
+                      learn::ReplayBuffer* buffer, int scenarios, DeterministicRng* rng) {
   const std::string name = path.string();
   return LoadRunCheckpoint(path, kCheckpoint, config, state, rng, [&](torch::serialize::InputArchive& archive) {
     c10::IValue value;
@@ -81,33 +57,7 @@ Status LoadCheckpoint(const fs::path& path, const std::string& config, RunState*
     torch::serialize::InputArchive sac;
     archive.read("sac", sac);
     agent.Load(sac);
-
-    torch::Tensor scenario, terminal, scalars, next, action, reward_t;
-    archive.read("buffer_added", value);
-    const int64_t added = value.toInt();
-    archive.read("buffer_scenario", scenario);
-    archive.read("buffer_terminal", terminal);
-    archive.read("buffer_scalars", scalars);
-    archive.read("buffer_next_scalars", next);
-    archive.read("buffer_action", action);
-    archive.read("buffer_reward", reward_t);
-    const int64_t n = scenario.numel();
-    if (terminal.numel() != n || scalars.numel() != n * kScalarCount || next.numel() != n * kScalarCount ||
-        action.numel() != 2 * n || reward_t.numel() != n) {
-      return Status::Error(name + ": corrupt replay buffer (inconsistent lengths)");
-    }
-    std::vector<learn::OnlineTransition> entries(static_cast<std::size_t>(n));
-    for (int64_t i = 0; i < n; ++i) {
-      auto& e = entries[i];
-      e.scenario = scenario.data_ptr<int32_t>()[i];
-      e.terminal = terminal.data_ptr<uint8_t>()[i];
-      std::copy_n(scalars.data_ptr<double>() + i * kScalarCount, kScalarCount, e.scalars.begin());
-      std::copy_n(next.data_ptr<double>() + i * kScalarCount, kScalarCount, e.next_scalars.begin());
-      e.action = {action.data_ptr<float>()[2 * i], action.data_ptr<float>()[2 * i + 1]};
-      e.reward = reward_t.data_ptr<float>()[i];
-    }
-    buffer->Restore(entries, added);
-    return Status::Ok();
+    return ReadReplayBuffer(archive, name, scenarios, buffer);
   });
 }
 
@@ -192,7 +142,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   RunState state;
   const fs::path episodes_log = options.out / "episodes.jsonl", losses_log = options.out / "losses.jsonl";
   if (options.resume) {
-    if (Status loaded = LoadCheckpoint(checkpoint, config, &state, agent, &buffer, &rng); !loaded.ok()) return loaded;
+    if (Status loaded = LoadCheckpoint(checkpoint, config, &state, agent, &buffer, static_cast<int>(scenarios->size()), &rng); !loaded.ok()) return loaded;
     if (Status s = TruncateLog(episodes_log, "episode", state.episode); !s.ok()) return s;
     if (Status s = TruncateLog(losses_log, "update", state.updates + 1); !s.ok()) return s;
   } else {
