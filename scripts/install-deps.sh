@@ -25,6 +25,7 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy  # the Python module (docs/python.md)
   python3-yaml             # scenario dicts from Python
   python3-torch python3-onnx  # carrot export (TorchScript check, ONNX exporter and checker)
+  clang-14 libclang-rt-14-dev llvm-14  # libFuzzer harnesses (scripts/fuzz.sh): compiler, fuzzer runtime, llvm-symbolizer
 )
 
 missing=()

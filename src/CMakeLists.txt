@@ -23,7 +23,7 @@ add_library(carrot_world STATIC
   carrot/world/generator.cc)
 target_link_libraries(carrot_world PUBLIC carrot_core carrot_yaml)
 # GCC 12 reports false positives inside std::variant moves and Boost.Geometry here.
-target_compile_options(carrot_world PRIVATE -Wno-maybe-uninitialized -Wno-restrict)
+target_compile_options(carrot_world PRIVATE "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized;-Wno-restrict>")
 
 add_library(carrot_perception STATIC
   carrot/perception/occupancy_grid.cc)
@@ -78,20 +78,24 @@ add_library(carrot_learn STATIC
   carrot/learn/policy_export.cc)
 target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # LibTorch's headers trip GCC 12's -Wextra in many places.
-target_compile_options(carrot_learn PRIVATE -Wno-unused-parameter)
+target_compile_options(carrot_learn PRIVATE -Wno-unused-parameter ${CARROT_TORCH_CLANG_FIX})
 
 # MuJoCo (and OSMesa for offscreen frames) stays behind the full-body walker.
 set(CARROT_BIPED_MODEL ${PROJECT_SOURCE_DIR}/models/biped.xml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CARROT_BIPED_MODEL})
 file(READ ${CARROT_BIPED_MODEL} CARROT_BIPED_MODEL_TEXT)
 configure_file(carrot/body/biped_model.cc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/body/biped_model.cc @ONLY)
+# The walker settings file reader needs neither MuJoCo nor the simulator (only their parameter
+# structs), so its fuzz harness links it alone.
+add_library(carrot_walker_config STATIC
+  carrot/body/walker_config.cc)
+target_link_libraries(carrot_walker_config PUBLIC carrot_yaml carrot_lip)
 add_library(carrot_body STATIC
   carrot/body/mujoco_walker.cc
   carrot/body/gait_check.cc
   carrot/body/offscreen.cc
-  carrot/body/walker_config.cc
   ${CMAKE_CURRENT_BINARY_DIR}/generated/carrot/body/biped_model.cc)
-target_link_libraries(carrot_body PUBLIC carrot_sim carrot_mpc PRIVATE carrot_yaml mujoco::mujoco PkgConfig::OSMESA ${LODEPNG_LIBRARY})
+target_link_libraries(carrot_body PUBLIC carrot_sim carrot_mpc carrot_walker_config PRIVATE carrot_yaml mujoco::mujoco PkgConfig::OSMESA ${LODEPNG_LIBRARY})
 
 # OMPL stays behind the expert: only rrt_expert.cc sees its headers.
 add_library(carrot_planners STATIC
@@ -105,21 +109,30 @@ add_library(carrot_data STATIC
   carrot/data/collect.cc)
 target_link_libraries(carrot_data PUBLIC carrot_planners carrot_dataset)
 
+# The checkpoint part every trainer shares, apart so its fuzz harness needs no planner.
+add_library(carrot_train_common STATIC
+  carrot/train/run_common.cc)
+target_link_libraries(carrot_train_common PUBLIC carrot_learn PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(carrot_train_common PRIVATE -Wno-unused-parameter ${CARROT_TORCH_CLANG_FIX})
+
 add_library(carrot_train STATIC
   carrot/train/trainer.cc
   carrot/train/async_learner.cc
   carrot/train/train_bench.cc
-  carrot/train/run_common.cc
   carrot/train/ppo_trainer.cc)
-target_link_libraries(carrot_train PUBLIC carrot_learn carrot_planners PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(carrot_train PRIVATE -Wno-unused-parameter)
+target_link_libraries(carrot_train PUBLIC carrot_learn carrot_planners carrot_train_common PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(carrot_train PRIVATE -Wno-unused-parameter ${CARROT_TORCH_CLANG_FIX})
+
+# Episode metrics and the run JSON reader need no planner (their fuzz harness links them alone).
+add_library(carrot_metrics STATIC
+  carrot/eval/metrics.cc
+  carrot/eval/run_json.cc)
+target_link_libraries(carrot_metrics PUBLIC carrot_sim PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(carrot_eval STATIC
-  carrot/eval/metrics.cc
-  carrot/eval/run_json.cc
   carrot/eval/runner.cc
   carrot/eval/evaluation.cc)
-target_link_libraries(carrot_eval PUBLIC carrot_planners PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(carrot_eval PUBLIC carrot_planners carrot_metrics PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(carrot_bench_lib STATIC
   carrot/eval/benchmarks.cc)

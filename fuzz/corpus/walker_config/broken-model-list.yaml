@@ -1,0 +1,2 @@
+model: [a, b]
+force_weight: .inf

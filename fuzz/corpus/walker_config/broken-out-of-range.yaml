@@ -1,0 +1,2 @@
+late_touchdown_phase: 2
+swing_kp: -1

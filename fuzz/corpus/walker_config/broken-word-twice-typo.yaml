@@ -1,0 +1,4 @@
+com_weight: heavy
+torso_kp: 1
+torso_kp: 2
+swing_heigth: 0.1

@@ -1,0 +1,89 @@
+// Training checkpoints (train/run_common.h): LoadRunCheckpoint, with the SAC trainers' replay
+// buffer as the trainer's part (ReadReplayBuffer), on arbitrary bytes with the zip CRCs made
+// right. The learner's networks are not read here (their loading is torch::nn::Module::load,
+// as in the policy harness). What it accepts must hold what a run can save: counters >= 0, at
+// most kWindow outcomes, finite numbers, flags 0 or 1, scenario indices inside the list.
+//
+// CARROT_FUZZ_WRITE_SEEDS=DIR writes a valid checkpoint (three transitions) to
+// DIR/checkpoint.pt and exits.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "carrot/learn/replay.h"
+#include "carrot/train/run_common.h"
+#include "fuzz_input.h"
+#include "zip_crc.h"
+
+namespace {
+
+// The run settings the seed was saved with (a checkpoint of other settings is refused early).
+constexpr const char* kConfig = R"({"algo":"sac-demo","seed":1})";
+constexpr int kCapacity = 100;
+constexpr int kScenarios = 50;  // the train suite's
+
+carrot::Status WriteSeeds(const std::string& folder) {
+  carrot::train::RunCounters counters;
+  counters.episode = 3;
+  counters.env_steps = 42;
+  counters.updates = 10;
+  counters.window.Add(true, 12.5);
+  counters.window.Add(false, -3.0);
+  carrot::learn::ReplayBuffer buffer(kCapacity);
+  for (int i = 0; i < 3; ++i) {
+    carrot::learn::OnlineTransition t;
+    t.scenario = i;
+    t.scalars.fill(0.1 * i);
+    t.next_scalars.fill(0.2 * i);
+    t.action = {0.5f, -0.25f};
+    t.reward = 1.0f + i;
+    t.terminal = i == 2;
+    buffer.Add(t);
+  }
+  const carrot::DeterministicRng rng(7);
+  return carrot::train::SaveRunCheckpoint(
+      folder + "/checkpoint.pt", carrot::train::kCheckpoint, kConfig, counters, rng,
+      [&](torch::serialize::OutputArchive& archive) { carrot::train::WriteReplayBuffer(archive, buffer); });
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  torch::set_num_threads(1);
+  carrot::fuzz::WriteSeedsIfAsked(WriteSeeds);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using carrot::fuzz::Accepted;
+  static carrot::fuzz::InputFile input("checkpoint.pt");
+  std::string bytes(reinterpret_cast<const char*>(data), size);
+  carrot::fuzz::FixZipCrcs(&bytes);
+  const std::string& path = input.Write(bytes);
+  carrot::train::RunCounters counters;
+  carrot::DeterministicRng rng(1);
+  carrot::learn::ReplayBuffer buffer(kCapacity);
+  const carrot::Status loaded = carrot::train::LoadRunCheckpoint(
+      path, carrot::train::kCheckpoint, kConfig, &counters, &rng,
+      [&](torch::serialize::InputArchive& archive) { return carrot::train::ReadReplayBuffer(archive, path, kScenarios, &buffer); });
+  if (!loaded.ok()) {
+    if (loaded.message().find(path) == std::string::npos) Accepted("error without the file name");
+    return 0;
+  }
+  if (counters.episode < 0 || counters.env_steps < 0 || counters.updates < 0) Accepted("negative counter");
+  if (counters.window.success.size() > carrot::train::kWindow) Accepted("outcome window longer than kWindow");
+  for (double reward : counters.window.reward)
+    if (!std::isfinite(reward)) Accepted("non-finite episode reward in the window");
+  if (buffer.added() < buffer.size()) Accepted("replay buffer that added fewer than it holds");
+  for (int i = 0; i < buffer.size(); ++i) {
+    const carrot::learn::OnlineTransition& t = buffer.at(i);
+    if (t.scenario < 0 || t.scenario >= kScenarios) Accepted("scenario index outside the scenarios");
+    if (t.terminal > 1) Accepted("terminal flag other than 0 or 1");
+    if (!std::isfinite(t.reward) || !std::isfinite(t.action[0]) || !std::isfinite(t.action[1]))
+      Accepted("non-finite reward or action");
+    for (size_t k = 0; k < t.scalars.size(); ++k)
+      if (!std::isfinite(t.scalars[k]) || !std::isfinite(t.next_scalars[k])) Accepted("non-finite scalar");
+  }
+  return 0;
+}
