@@ -95,7 +95,29 @@ TEST(PolicyFile, NonFiniteWeightsAreRefused) {
   ASSERT_TRUE(learn::WritePolicyFile(path, actor, Tiny(), "{}").ok());
   const std::string error = LoadError(path);
   EXPECT_CONTAINS(error, path.string());
-  EXPECT_CONTAINS(error, "holds a non-finite number");
+  EXPECT_CONTAINS(error, "holds a non-finite number or one beyond 1e4");
+}
+
+// Fuzz findings (fuzz/fuzz_policy.cc): weights of 1e30 loaded and the policy acted +-inf; a
+// stored weight of another shape than the description's loaded, and the first Act threw
+// c10::Error out of the planner.
+TEST(PolicyFile, WeightsOfAnotherShapeOrAbsurdSizeAreRefused) {
+  auto written = [](const std::string& name, const std::function<void(learn::Actor&)>& edit) {
+    learn::Actor actor(Tiny());
+    {
+      torch::NoGradGuard no_grad;
+      edit(actor);
+    }
+    const fs::path path = TempFile(name);
+    EXPECT_TRUE(learn::WritePolicyFile(path, actor, Tiny(), "{}").ok());
+    return path;
+  };
+  EXPECT_CONTAINS(LoadError(written("huge.pt", [](learn::Actor& a) { a->parameters().back().fill_(1e30f); })),
+                  "holds a non-finite number or one beyond 1e4");
+  const fs::path reshaped = written("shape.pt", [](learn::Actor& a) {
+    a->named_parameters()["head.fc1.weight"].set_(torch::zeros({2, 130}));
+  });
+  EXPECT_CONTAINS(LoadError(reshaped), "policy parameter 'head.fc1.weight' does not have the type and shape");
 }
 
 constexpr const char* kConfig = R"({"algo":"sac-demo","seed":1})";

@@ -4,6 +4,8 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +27,8 @@ constexpr int kMaxChannels = 64;
 constexpr int kMaxWidth = 1024;
 constexpr int kMaxStride = 8;       // the 64-cell grid still leaves one cell after three poolings
 constexpr double kMaxLogStd = 20.0;  // |log_std| bound; exp(20) is already no policy's spread
+// |weight| bound: trained weights are far below; with it, every layer's output stays finite.
+constexpr double kMaxWeight = 1e4;
 
 int IntIn(const nlohmann::json& value, const std::string& key, int low, int high) {
   if (!value.is_number_integer() || value.get<int64_t>() < low || value.get<int64_t>() > high)
@@ -88,13 +92,21 @@ StatusOr<std::unique_ptr<Policy>> Policy::Load(const std::filesystem::path& path
     if (archive.try_read("metadata", metadata) && metadata.isString()) impl->metadata = metadata.toStringRef();
     impl->config = config;
     impl->actor = Actor(config);
+    // Loading takes each tensor as stored, so the shapes and types the description implies are
+    // checked afterwards: a mismatch would only fail at the first Act.
+    std::map<std::string, std::vector<int64_t>> shapes;
+    for (const auto& parameter : impl->actor->named_parameters()) shapes[parameter.key()] = parameter.value().sizes().vec();
     torch::serialize::InputArchive actor;
     archive.read("actor", actor);
     impl->actor->load(actor);
     impl->actor->eval();
     for (const auto& parameter : impl->actor->named_parameters()) {
-      if (!torch::isfinite(parameter.value()).all().item<bool>())
-        return Status::Error(name + ": policy parameter '" + parameter.key() + "' holds a non-finite number");
+      const torch::Tensor& value = parameter.value();
+      const std::string field = name + ": policy parameter '" + parameter.key() + "'";
+      if (value.scalar_type() != torch::kFloat32 || value.sizes().vec() != shapes[parameter.key()])
+        return Status::Error(field + " does not have the type and shape of the network description");
+      if (!torch::isfinite(value).all().item<bool>() || value.abs().max().item<float>() > kMaxWeight)
+        return Status::Error(field + " holds a non-finite number or one beyond 1e4");
     }
   } catch (const std::exception& e) {
     std::string what = e.what();
