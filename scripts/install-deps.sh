@@ -27,6 +27,7 @@ PACKAGES=(
   python3-torch python3-onnx  # carrot export (TorchScript check, ONNX exporter and checker)
   zlib1g-dev               # compressed episode data in carrot view's pages
   nodejs chromium          # the viewer: bundled with npm + esbuild, tested in headless Chromium
+  clang-14 libclang-rt-14-dev llvm-14  # libFuzzer harnesses (scripts/fuzz.sh): compiler, fuzzer runtime, llvm-symbolizer
 )
 # npm comes with some nodejs builds and is Debian's own package otherwise.
 command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
