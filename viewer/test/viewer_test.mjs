@@ -129,6 +129,17 @@ try {
   expect(Math.abs((await page.evaluate(() => window.carrotViewer.state().time)) - times[2]) < 0.011,
     'the scrubber did not move the time');
 
+  // A click on a plot moves the time to where it was clicked.
+  {
+    await page.evaluate(() => window.carrotViewer.setTime(0));
+    const box = await page.locator('.plot .u-over').first().boundingBox();
+    await page.mouse.move(box.x + 0.6 * box.width, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.up();
+    const clicked = await page.evaluate(() => window.carrotViewer.state().time);
+    expect(clicked > 0, `a click on the first plot left the time at ${clicked}`);
+  }
+
   // Switch the focused method: the readouts follow that method's trace.
   if (methods.length > 1) {
     const other = methods[methods.length - 1];
