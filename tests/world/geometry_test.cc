@@ -50,6 +50,15 @@ Obstacle MakePolygon(std::vector<Eigen::Vector2d> vertices) {
 // ---------------------------------------------------------------------------------------------
 // Circle
 
+// Fuzz finding: a vertex at 1e308 made Boost.Geometry's validity check throw
+// boost::numeric::positive_overflow, which ended carrot run with std::terminate.
+TEST(PolygonTest, HugeVertexIsRefusedWithAMessage) {
+  const auto made = Obstacle::MakePolygon(Polygon{{{1e308, 4.764}, {2.837, 5.307}, {2.348, 4.649}}});
+  ASSERT_FALSE(made.ok());
+  EXPECT_EQ(made.status().message(), "polygon vertex 0 beyond 1e6 m");
+  EXPECT_TRUE(Obstacle::MakePolygon(Polygon{{{1e5, 0}, {1e5 + 1, 0}, {1e5, 1}}}).ok());
+}
+
 TEST(CircleTest, OutsidePointDistanceClosestAndNormal) {
   const Obstacle circle = MakeCircle({1.0, 2.0}, 0.5);
   EXPECT_EQ(circle.type(), ShapeType::kCircle);

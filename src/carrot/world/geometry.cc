@@ -200,6 +200,11 @@ StatusOr<Obstacle> Obstacle::MakePolygon(const Polygon& polygon) {
   if (polygon.vertices.size() < 3) return Status::Error("degenerate polygon: needs at least 3 vertices");
   for (const auto& v : polygon.vertices)
     if (!Finite(v)) return Status::Error("non-finite number");
+  // Boost.Geometry's validity check converts coordinates to integers and throws
+  // boost::numeric::positive_overflow near 1e308 (a fuzz finding): refuse such vertices first.
+  for (size_t i = 0; i < polygon.vertices.size(); ++i)
+    if (polygon.vertices[i].cwiseAbs().maxCoeff() > kMaxPolygonCoordinate)
+      return Status::Error("polygon vertex " + std::to_string(i) + " beyond 1e6 m");
   for (size_t i = 0, n = polygon.vertices.size(); i < n; ++i) {
     if ((polygon.vertices[(i + 1) % n] - polygon.vertices[i]).norm() < kMinEdgeLength)
       return Status::Error("degenerate polygon: repeated vertex " + std::to_string(i));

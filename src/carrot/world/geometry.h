@@ -20,6 +20,10 @@ struct Ellipse {
   double angle = 0.0;                               // rotation of the first semi-axis, rad
 };
 
+// Polygon vertices beyond this are refused before any geometry is computed on them (scenarios
+// refuse anything beyond kWorldHalfExtent = 500 m later, with their own message).
+inline constexpr double kMaxPolygonCoordinate = 1e6;  // m
+
 struct Polygon {
   std::vector<Eigen::Vector2d> vertices;  // simple polygon, counter-clockwise once normalised
 };
