@@ -17,6 +17,7 @@ import math
 import os
 import re
 import sys
+import textwrap
 
 import matplotlib
 
@@ -344,6 +345,35 @@ def plot_success(ev, base):
     return save(fig, base)
 
 
+def plot_robustness(data, disturbance, base):
+    """Success, and collisions plus falls, against the level of one disturbance, per method."""
+    rows = [r for r in data["rows"] if r["disturbance"] == disturbance["name"] and r["status"] == "ok"]
+    methods = [m for m in data["methods"] if any(r["method"] == m for r in rows)]
+    colours = colours_for(methods)
+    fig, (ax_success, ax_failures) = plt.subplots(1, 2, figsize=(10, 3.8))
+    for method in methods:
+        mine = sorted((r for r in rows if r["method"] == method), key=lambda r: r["level"])
+        levels = [r["level"] for r in mine]
+        ax_success.plot(levels, [100 * r["success_rate"] for r in mine], marker="o", color=colours[method],
+                        label=method)
+        ax_failures.plot(levels, [100 * (r["collisions"] + r["falls"]) / max(1, r["episodes"]) for r in mine],
+                         marker="o", color=colours[method], label=method)
+        ax_failures.plot(levels, [100 * r["collisions"] / max(1, r["episodes"]) for r in mine], marker="x",
+                         linestyle=":", color=colours[method])
+    unit = disturbance["unit"]
+    for ax, label in ((ax_success, "success [%]"), (ax_failures, "collisions + falls (solid), collisions (dotted) [%]")):
+        ax.set_xlabel(f"{disturbance['name']} level [{unit}]")
+        ax.set_ylabel(label, fontsize=9)
+        ax.set_ylim(-3, 103)
+        ax.grid(alpha=0.3)
+    ax_success.axhline(80, color="0.5", linewidth=0.8, linestyle="--")
+    ax_success.legend(fontsize=8)
+    fig.suptitle("\n".join(textwrap.wrap(f"{disturbance['name']}: {disturbance['description']} (suite {data['suite']}, "
+                 f"{data['walker']} walker, {data['trials']} trials)", 120)), fontsize=9)
+    fig.tight_layout()
+    return save(fig, base)
+
+
 # ---- report ---------------------------------------------------------------------------------
 
 def markdown_to_html(text):
@@ -356,7 +386,12 @@ def markdown_to_html(text):
 
 def write_report(folder, figures):
     with open(os.path.join(folder, "results.md")) as f:
-        tables = markdown_to_html(f.read())
+        text = f.read()
+    robustness = os.path.join(folder, "robustness.md")
+    if os.path.isfile(robustness):  # carrot evaluate --disturbances
+        with open(robustness) as f:
+            text += "\n" + f.read()
+    tables = markdown_to_html(text)
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>carrot evaluation</title><style>",
              "body{font-family:sans-serif;max-width:1300px;margin:2em auto;padding:0 1em;color:#222}",
              "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
@@ -413,6 +448,14 @@ def evaluation_command(args):
         figures.append((plot_training(runs, os.path.join(figures_dir, "training")),
                         "Training curves of the learning methods: episode reward and success rate "
                         "against training episodes (the paper's Fig. 5)."))
+    robustness = os.path.join(args.folder, "robustness.json")
+    if os.path.isfile(robustness):
+        data = load_json(robustness)
+        for disturbance in data["disturbances"]:
+            base = os.path.join(figures_dir, f"robustness-{safe_name(disturbance['name'])}")
+            figures.append((plot_robustness(data, disturbance, base),
+                            f"Robustness to {disturbance['name']} ({disturbance['description']}): success, "
+                            "collisions and falls of every method against the level."))
     report = write_report(args.folder, figures)
     print(f"carrot_plot: wrote {len(figures)} figures (PNG and SVG) to {figures_dir} and {report}", file=sys.stderr)
 

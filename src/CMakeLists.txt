@@ -134,6 +134,7 @@ target_link_libraries(carrot_metrics PUBLIC carrot_sim PRIVATE nlohmann_json::nl
 add_library(carrot_eval STATIC
   carrot/eval/runner.cc
   carrot/eval/evaluation.cc
+  carrot/eval/robustness.cc
   carrot/eval/viewer_page.cc)
 target_link_libraries(carrot_eval PUBLIC carrot_planners carrot_metrics PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 

@@ -335,6 +335,42 @@ TEST(Cli, EvaluateWritesEveryArtefactAndReportsAFailedMethod) {
   EXPECT_NE(bad.output.find("no/such"), std::string::npos) << bad.output;
 }
 
+TEST(Cli, EvaluateDisturbancesWritesTheRobustnessTableAndFigures) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(testing::TempDir()) / "cli-robustness";
+  fs::remove_all(root);
+  fs::create_directories(root / "tiny");
+  std::ofstream(root / "tiny" / "s0.yaml") << "{name: s0, start: {x: 0, y: 0}, goal: {x: 3, y: 0}, obstacles: "
+                                              "[{type: circle, center: [1.5, 0.6], radius: 0.3}]}\n";
+  const fs::path out = root / "out";
+  const std::string common = "evaluate --suite " + (root / "tiny").string() + " --methods lmpc --reference lmpc --trials 1 --out " +
+                             out.string() + " --disturbances --disturbance-suite " + (root / "tiny").string();
+  const CommandResult result = RunCarrot(common + " --disturbance-kinds push,latency", false);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("### push (m/s)"), std::string::npos) << result.output;
+
+  const auto json = nlohmann::json::parse(ReadText(out / "robustness.json"));
+  ASSERT_EQ(json["rows"].size(), 9u);  // push at 5 levels, latency at 4, level 0 the undisturbed run
+  for (const auto& row : json["rows"]) {
+    EXPECT_EQ(row["method"], "lmpc");
+    EXPECT_EQ(row["status"], "ok") << row;
+    EXPECT_EQ(row["episodes"], 1);
+  }
+  EXPECT_EQ(json["rows"][0]["level"], 0.0);
+  EXPECT_EQ(json["rows"][0]["success_rate"], 1.0);  // undisturbed, the goal-direct LMPC walks past the disc
+  EXPECT_EQ(json["rows"][4]["disturbance"], "push");
+  EXPECT_EQ(json["rows"][4]["level"], 0.3);
+  EXPECT_TRUE(fs::is_regular_file(out / "robustness" / "runs" / "lmpc-push-0.3.json"));
+  EXPECT_FALSE(fs::exists(out / "robustness" / "runs" / "lmpc-none.json"));  // level 0 is the main table's run
+  for (const char* figure : {"robustness-push", "robustness-latency"})
+    EXPECT_TRUE(IsPng(out / "figures" / (std::string(figure) + ".png"))) << figure;
+  EXPECT_NE(ReadText(out / "report.html").find("Robustness"), std::string::npos);
+
+  const CommandResult bad = RunCarrot(common + " --disturbance-kinds push,wind", true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("unknown disturbance 'wind'"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, ViewWritesOnePageAndNamesUnreadableTraces) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(testing::TempDir()) / "cli-view";

@@ -374,5 +374,121 @@ TEST(EnvBatch, ParallelStepsEqualSequentialOnes) {
   }
 }
 
+
+// The LMPC, keeping what it was given and what it returned at its last solve.
+class RecordingLmpc final : public FootstepController {
+ public:
+  std::string name() const override { return "recording"; }
+  void Reset() override { lmpc_.Reset(); }
+  int horizon() const override { return lmpc_.horizon(); }
+  const FootstepPlan& Solve(const FootstepInput& input) override {
+    last_input = input;
+    last_plan = lmpc_.Solve(input);
+    return last_plan;
+  }
+  FootstepInput last_input;
+  FootstepPlan last_plan;
+
+ private:
+  Lmpc lmpc_;
+};
+
+Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double angle) {
+  return {std::cos(angle) * v.x() - std::sin(angle) * v.y(), std::sin(angle) * v.x() + std::cos(angle) * v.y()};
+}
+
+TEST(Disturbances, LocalisationErrorMovesWhatThePlannerSeesNotTheWalker) {
+  RecordingLmpc lmpc;
+  LipWalker walker;
+  EpisodeParams params;
+  params.perception.position_std = 0.1;
+  params.perception.heading_std = 0.05;
+  NavigationEnv env(lmpc, walker, params);
+  const Observation& o = env.Reset(OneDisc(), 3);
+  const WalkerState truth = env.walker_state();
+  const WalkerState seen = env.planner_observation().walker;
+  const Eigen::Vector2d position_error = seen.com.position - truth.com.position;
+  const double heading_error = seen.heading - truth.heading;
+  EXPECT_GT(position_error.norm(), 1e-4);
+  EXPECT_GT(std::abs(heading_error), 1e-5);
+  EXPECT_DOUBLE_EQ(o.scalars[kPositionX], seen.com.position.x());
+  EXPECT_DOUBLE_EQ(o.scalars[kHeading], seen.heading);
+  EXPECT_DOUBLE_EQ(truth.com.position.x(), 0.0);  // the walker itself is where it is
+
+  // The controller works on the estimate; the walker lands where that plan's footstep is in the world.
+  const StepResult& step = env.Step(kStraight);
+  ASSERT_TRUE(IsUsable(lmpc.last_plan.status));
+  const Eigen::Vector2d planned = lmpc.last_plan.footsteps[0];
+  const Eigen::Vector2d expected =
+      truth.com.position + Rotate(planned - truth.com.position - position_error, -heading_error);
+  EXPECT_NEAR((step.footstep - expected).norm(), 0.0, 1e-9);
+  EXPECT_GT((step.footstep - planned).norm(), 1e-4);
+
+  // A new error is drawn at the next step start.
+  const Eigen::Vector2d next_error = env.planner_observation().walker.com.position - env.walker_state().com.position;
+  EXPECT_GT((next_error - position_error).norm(), 1e-6);
+}
+
+TEST(Disturbances, WithoutNoiseTheEstimateIsTheTruthBitForBit) {
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  env.Reset(OneDisc(), 3);
+  for (int i = 0; i < 5; ++i) {
+    env.Step(kStraight);
+    EXPECT_EQ(env.planner_observation().walker.com.position, env.walker_state().com.position);
+    EXPECT_EQ(env.planner_observation().walker.heading, env.walker_state().heading);
+  }
+}
+
+TEST(Disturbances, GridDropoutAndSpuriousCellsChangeOnlyTheGrid) {
+  Lmpc lmpc;
+  LipWalker walker;
+  EpisodeParams dropped;
+  dropped.perception.grid_dropout = 1.0;
+  NavigationEnv blind(lmpc, walker, dropped);
+  const Observation& none = blind.Reset(OneDisc(), 1);
+  EXPECT_EQ(none.grid.CountOccupied(), 0);
+  EXPECT_NEAR(none.scalars[kObstacleDistance], 2.5, 1e-9);  // d_o comes from the map
+
+  EpisodeParams spurious;
+  spurious.perception.grid_spurious = 0.5;
+  Lmpc lmpc2;
+  LipWalker walker2;
+  NavigationEnv noisy(lmpc2, walker2, spurious);
+  const Observation& full = noisy.Reset(OneDisc(), 1);
+  const int clean = [] {
+    Lmpc l;
+    LipWalker w;
+    NavigationEnv e(l, w);
+    return e.Reset(OneDisc(), 1).grid.CountOccupied();
+  }();
+  const double free_cells = OccupancyGrid::kSize - clean;
+  // Every obstacle cell stays; about half of the free ones turn occupied (4 std of a binomial).
+  EXPECT_NEAR(full.grid.CountOccupied() - clean, 0.5 * free_cells, 4.0 * std::sqrt(0.25 * free_cells));
+  EXPECT_EQ(full.grid.at(16, 31), 1);
+}
+
+TEST(Disturbances, ActionLatencyWalksEachCommandLater) {
+  Lmpc lmpc;
+  LipWalker walker;
+  EpisodeParams params;
+  params.action_latency = 1;
+  params.record_trace = true;
+  NavigationEnv env(lmpc, walker, params);
+  env.Reset(OneDisc(), 1);
+  const SubgoalAction a{3.0, 0.2}, b{2.0, -0.3}, c{1.0, 0.1};
+  env.Step(a);
+  env.Step(b);
+  env.Step(c);
+  const auto& steps = env.result().trace.steps;
+  ASSERT_EQ(steps.size(), 3u);
+  // The first command is walked until it is one step old, then each command one step late.
+  EXPECT_DOUBLE_EQ(steps[0].command.action.direction, a.direction);
+  EXPECT_DOUBLE_EQ(steps[1].command.action.direction, a.direction);
+  EXPECT_DOUBLE_EQ(steps[2].command.action.direction, b.direction);
+  EXPECT_DOUBLE_EQ(env.observation().scalars[kPreviousDirection], b.direction);  // what was walked last
+}
+
 }  // namespace
 }  // namespace carrot

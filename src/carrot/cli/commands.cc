@@ -121,6 +121,8 @@ void AddRunCommand(CLI::App& app) {
     double velocity_noise = 0.0;
     double push_probability = 0.0;
     double push_magnitude = 0.0;
+    PerceptionNoise perception;
+    int action_latency = 0;
     bool json = false;
     bool quiet = false;
     int trace_trials = 1000;
@@ -152,9 +154,23 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--threads", o->threads, "worker threads (default: all cores)");
   command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150 = 60 s)")->check(CLI::Range(1, 100000));
   command->add_option("--mpc-rate", o->mpc_rate, "MPC re-solve rate within a step, Hz")->check(CLI::Range(2.5, 1000.0));
-  command->add_option("--velocity-noise", o->velocity_noise, "std of velocity noise at touchdown, m/s (default 0)");
-  command->add_option("--push-probability", o->push_probability, "chance of a push per step (default 0)");
-  command->add_option("--push-magnitude", o->push_magnitude, "velocity impulse of a push, m/s");
+  command->add_option("--velocity-noise", o->velocity_noise, "std of velocity noise at touchdown, m/s (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--push-probability", o->push_probability, "chance of a push per step (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--push-magnitude", o->push_magnitude, "velocity impulse of a push, m/s")->check(CLI::NonNegativeNumber);
+  command->add_option("--grid-dropout", o->perception.grid_dropout, "chance that an occupied grid cell reads free (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--grid-spurious", o->perception.grid_spurious, "chance that a free grid cell reads occupied (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--position-noise", o->perception.position_std,
+                      "std of the localisation error per axis, m, drawn each step (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--heading-noise", o->perception.heading_std,
+                      "std of the heading estimate's error, rad, drawn each step (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--action-latency", o->action_latency, "walking steps between a command and the step that walks it (default 0)")
+      ->check(CLI::Range(0, 10));
   command->add_option("--out", o->out, "folder for per-episode trajectories and summary.json");
   command->add_option("--trace-trials", o->trace_trials, "with --out: write trajectories of the first N trials only (default: all)")
       ->check(CLI::Range(0, 1000));
@@ -185,6 +201,8 @@ void AddRunCommand(CLI::App& app) {
     request.stack.mujoco = ResolveWalkerParams(o->walker_options);
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;
+    request.episode.perception = o->perception;
+    request.episode.action_latency = o->action_latency;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;
     if (!o->frames.empty() && o->walker != "mujoco") Fail("run: --frames needs --walker mujoco");
 

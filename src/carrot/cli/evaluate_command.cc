@@ -20,6 +20,7 @@
 #include "carrot/core/atomic_file.h"
 #include "carrot/core/machine.h"
 #include "carrot/eval/evaluation.h"
+#include "carrot/eval/robustness.h"
 #include "carrot/eval/run_json.h"
 #include "carrot/world/scenario_io.h"
 
@@ -45,6 +46,17 @@ struct EvaluateOptions {
   bool no_figures = false;
   bool quiet = false;
   bool resume = false;  // reuse finished runs/<method>-<suite>.json of an interrupted evaluation
+  bool disturbances = false;              // also run the robustness sweep
+  std::string disturbance_suite = "unseen";
+  std::string disturbance_kinds;          // empty: every kind the walker has
+};
+
+// Where one `carrot run` of an evaluation writes, and what it adds to the method's own options.
+struct RunJob {
+  std::string label;                // in progress lines: "<method> on <suite>[, <disturbance> <level>]"
+  fs::path run_file;
+  fs::path traces;                  // empty: no trajectory files
+  std::vector<std::string> extra;   // more `carrot run` options (a disturbance)
 };
 
 std::vector<std::string> SplitList(const std::string& text) {
@@ -141,43 +153,41 @@ void RecordRunSettings(const EvaluateOptions& o, const Evaluation& e) {
   if (!written.ok()) Fail(written.message());
 }
 
-MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const EvaluatedSuite& suite, int index,
-                       int count) {
+MethodResult RunOne(const EvaluateOptions& o, const MethodSpec& method, const EvaluatedSuite& suite, const RunJob& job,
+                    int index, int count) {
   MethodResult result;
   result.method = method.name;
   result.suite = suite.name;
   const int total = static_cast<int>(suite.scenarios.size()) * o.trials;
+  const char* label = job.label.c_str();
   if (!o.quiet)
-    std::fprintf(stderr, "carrot evaluate: [%d/%d] %s on %s (%zu scenarios x %d trials)\n", index, count,
-                 method.name.c_str(), suite.name.c_str(), suite.scenarios.size(), o.trials);
+    std::fprintf(stderr, "carrot evaluate: [%d/%d] %s (%zu scenarios x %d trials)\n", index, count, label,
+                 suite.scenarios.size(), o.trials);
   if (!method.error.empty()) {
     result.error = method.error;
     if (!o.quiet) std::fprintf(stderr, "carrot evaluate:   %s failed: %s\n", method.name.c_str(), result.error.c_str());
     return result;
   }
-  const fs::path out(o.out);
-  const fs::path run_file = out / "runs" / (SafeName(method.name) + "-" + SafeName(suite.name) + ".json");
-  const fs::path traces = out / "traces" / SafeName(method.name) / SafeName(suite.name);
   std::error_code ignored;
-  fs::create_directories(run_file.parent_path(), ignored);
-  fs::create_directories(traces, ignored);
+  fs::create_directories(job.run_file.parent_path(), ignored);
+  if (!job.traces.empty()) fs::create_directories(job.traces, ignored);
 
-  if (o.resume && fs::is_regular_file(run_file) && LoadRunFile(run_file, total, &result).ok()) {
+  if (o.resume && fs::is_regular_file(job.run_file) && LoadRunFile(job.run_file, total, &result).ok()) {
     if (!o.quiet)
-      std::fprintf(stderr, "carrot evaluate:   %s on %s: reused %s (--resume)\n", method.name.c_str(),
-                   suite.name.c_str(), run_file.string().c_str());
+      std::fprintf(stderr, "carrot evaluate:   %s: reused %s (--resume)\n", label, job.run_file.string().c_str());
     return result;
   }
   std::vector<std::string> argv = {SelfExecutable(), "run", "--planner", method.planner, "--suite", suite.source,
                                    "--trials", std::to_string(o.trials), "--seed", std::to_string(o.seed),
-                                   "--walker", o.walker, "--max-steps", std::to_string(o.max_steps), "--json",
-                                   "--out", traces.string(), "--trace-trials", "1",
-                                   "--trace-dt", std::to_string(o.trace_dt)};
+                                   "--walker", o.walker, "--max-steps", std::to_string(o.max_steps), "--json"};
+  if (!job.traces.empty())
+    argv.insert(argv.end(), {"--out", job.traces.string(), "--trace-trials", "1", "--trace-dt", std::to_string(o.trace_dt)});
   if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
   if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
   AppendWalkerArguments(o.walker_options, &argv);  // none unless --walker mujoco
+  argv.insert(argv.end(), job.extra.begin(), job.extra.end());
 
-  const fs::path partial = run_file.string() + ".tmp";
+  const fs::path partial = job.run_file.string() + ".tmp";
   int successes = 0, next_report = 1;
   std::string last_error;
   const auto begin = std::chrono::steady_clock::now();
@@ -189,8 +199,7 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
     if (ParseProgress(line, &done, &success)) {
       successes += success;
       if (!o.quiet && (done * 4 >= next_report * total || done == total)) {
-        std::fprintf(stderr, "carrot evaluate:   %s on %s: %d/%d episodes, %d successes\n", method.name.c_str(),
-                     suite.name.c_str(), done, total, successes);
+        std::fprintf(stderr, "carrot evaluate:   %s: %d/%d episodes, %d successes\n", label, done, total, successes);
         while (next_report * total <= done * 4) ++next_report;
       }
       return;
@@ -205,20 +214,128 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
     result.error = process.signal || last_error.empty() ? "carrot run " + process.Describe() : last_error;
     fs::remove(partial, ignored);
   } else {
-    fs::rename(partial, run_file, ignored);
-    if (const Status loaded = LoadRunFile(run_file, total, &result); !loaded.ok()) result.error = loaded.message();
+    fs::rename(partial, job.run_file, ignored);
+    if (const Status loaded = LoadRunFile(job.run_file, total, &result); !loaded.ok()) result.error = loaded.message();
   }
   if (!o.quiet) {
     if (result.ok()) {
-      std::fprintf(stderr, "carrot evaluate:   %s on %s: success %.1f %%, reward %.2f, %.1f s\n", method.name.c_str(),
-                   suite.name.c_str(), 100.0 * result.summary.success_rate.mean, result.summary.accumulated_reward.mean,
-                   result.wall_s);
+      std::fprintf(stderr, "carrot evaluate:   %s: success %.1f %%, reward %.2f, %.1f s\n", label,
+                   100.0 * result.summary.success_rate.mean, result.summary.accumulated_reward.mean, result.wall_s);
     } else {
-      std::fprintf(stderr, "carrot evaluate:   %s on %s failed: %s\n", method.name.c_str(), suite.name.c_str(),
-                   result.error.c_str());
+      std::fprintf(stderr, "carrot evaluate:   %s failed: %s\n", label, result.error.c_str());
     }
   }
   return result;
+}
+
+MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const EvaluatedSuite& suite, int index,
+                       int count) {
+  const fs::path out(o.out);
+  RunJob job;
+  job.label = method.name + " on " + suite.name;
+  job.run_file = out / "runs" / (SafeName(method.name) + "-" + SafeName(suite.name) + ".json");
+  job.traces = out / "traces" / SafeName(method.name) / SafeName(suite.name);
+  return RunOne(o, method, suite, job, index, count);
+}
+
+std::string LevelName(double level) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", level);
+  return text;
+}
+
+// The disturbance kinds the sweep runs: --disturbance-kinds, else every kind the walker has (the
+// MuJoCo walker has no velocity noise at touchdown).
+std::vector<std::string> DisturbanceKinds(const EvaluateOptions& o) {
+  std::vector<std::string> kinds;
+  const bool mujoco = o.walker == "mujoco";
+  if (o.disturbance_kinds.empty()) {
+    for (const auto& sweep : DisturbanceSweeps())
+      if (!(mujoco && sweep.name == "velocity-noise")) kinds.push_back(sweep.name);
+    return kinds;
+  }
+  for (const auto& kind : SplitList(o.disturbance_kinds)) {
+    if (FindDisturbance(kind) == nullptr) {
+      std::string known;
+      for (const auto& sweep : DisturbanceSweeps()) known += (known.empty() ? "" : ", ") + sweep.name;
+      Fail("evaluate: --disturbance-kinds: unknown disturbance '" + kind + "' (known: " + known + ")");
+    }
+    if (mujoco && kind == "velocity-noise") Fail("evaluate: --disturbance-kinds: the mujoco walker has no velocity-noise");
+    kinds.push_back(kind);
+  }
+  if (kinds.empty()) Fail("evaluate: --disturbance-kinds is empty");
+  return kinds;
+}
+
+// `--disturbances`: every method on one suite under each disturbance and level; writes
+// robustness.json and robustness.md to --out (and prints the table).
+void RunRobustness(const EvaluateOptions& o, const Evaluation& evaluation) {
+  const std::vector<std::string> kinds = DisturbanceKinds(o);
+  EvaluatedSuite suite;
+  bool evaluated = false;
+  for (const auto& s : evaluation.suites) {
+    if (s.name == SuiteName(o.disturbance_suite) && s.source == o.disturbance_suite) {
+      suite = s;
+      evaluated = true;
+    }
+  }
+  if (!evaluated) {
+    auto scenarios = LoadSuite(o.disturbance_suite);
+    if (!scenarios.ok()) Fail("evaluate: --disturbance-suite: " + scenarios.status().message());
+    suite = {SuiteName(o.disturbance_suite), o.disturbance_suite, std::move(scenarios.value())};
+  }
+  Robustness robustness;
+  robustness.date = evaluation.date;
+  robustness.machine = evaluation.machine;
+  robustness.suite = suite.name;
+  robustness.walker = o.walker;
+  robustness.trials = o.trials;
+  robustness.seed = o.seed;
+  robustness.disturbances = kinds;
+  int count = 0;
+  for (const auto& kind : kinds) count += static_cast<int>(FindDisturbance(kind)->levels.size()) - 1;
+  count = (count + 1) * static_cast<int>(evaluation.methods.size());
+  int index = 0;
+  const fs::path runs = fs::path(o.out) / "robustness" / "runs";
+  for (const auto& method : evaluation.methods) {
+    robustness.methods.push_back(method.name);
+    // Level 0 of every kind is the undisturbed run: the main table's when it ran this suite.
+    const MethodResult* main = evaluated ? evaluation.Find(method.name, suite.name) : nullptr;
+    MethodResult baseline;
+    if (main != nullptr) {
+      baseline = *main;
+      ++index;
+    } else {
+      RunJob job{method.name + " on " + suite.name + ", undisturbed", runs / (SafeName(method.name) + "-none.json"), {}, {}};
+      baseline = RunOne(o, method, suite, job, ++index, count);
+    }
+    for (const auto& kind : kinds) {
+      for (double level : FindDisturbance(kind)->levels) {
+        MethodResult disturbed;
+        const MethodResult* result = &baseline;
+        if (level != 0.0) {
+          RunJob job{method.name + " on " + suite.name + ", " + kind + " " + LevelName(level),
+                     runs / (SafeName(method.name) + "-" + kind + "-" + LevelName(level) + ".json"), {},
+                     DisturbanceRunArguments(kind, level)};
+          disturbed = RunOne(o, method, suite, job, ++index, count);
+          result = &disturbed;
+        }
+        RobustnessRow row = SummariseRobustness(method.name, kind, level, result->episodes);
+        row.error = result->error;
+        robustness.rows.push_back(row);
+      }
+    }
+  }
+  const fs::path out(o.out);
+  const std::string markdown = RobustnessMarkdown(robustness);
+  for (const auto& [file, text] : {std::pair<const char*, std::string>{"robustness.json", RobustnessJson(robustness)},
+                                   {"robustness.md", markdown}}) {
+    const Status written = WriteFileAtomically(out / file, text);
+    if (!written.ok()) Fail(written.message());
+  }
+  std::cout << markdown << std::flush;
+  if (!o.quiet)
+    std::fprintf(stderr, "carrot evaluate: wrote robustness.json and robustness.md to %s\n", o.out.c_str());
 }
 
 std::string CommandLine(int argc, char** argv) {
@@ -249,7 +366,10 @@ Methods: lmpc, rrt-lmpc, nmpc (model-based), sac-demo, sac, ppo, cql (the commit
 policies/), any run folder or policy file, or NAME=PATH. Each (method, suite) runs as its own
 `carrot run` process: one that fails is reported as failed and the others go on.
 Writes to --out: results.json, results.md (also printed), runs/*.json, traces/ (trial 0),
-figures/*.png and *.svg, report.html.)");
+figures/*.png and *.svg, report.html. --disturbances adds robustness.json, robustness.md,
+robustness/runs/*.json and figures/robustness-*.png: every method on --disturbance-suite under
+pushes, velocity noise, grid dropout and spurious cells, localisation error and action latency,
+each at several levels (docs/evaluation.md, "Robustness").)");
   auto o = std::make_shared<EvaluateOptions>();
   command->add_option("--suite", o->suites, "comma-separated suites: train, unseen, stress, or files / folders (default train,unseen,stress)");
   command->add_option("--methods", o->methods, "comma-separated methods (default: lmpc, rrt-lmpc, nmpc and every committed policy)");
@@ -267,6 +387,11 @@ figures/*.png and *.svg, report.html.)");
   command->add_flag("--no-figures", o->no_figures, "tables only (no Python)");
   command->add_flag("--resume", o->resume, "reuse the (method, suite) runs an interrupted evaluation in --out finished");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  command->add_flag("--disturbances", o->disturbances, "also run the robustness sweep (robustness.json, robustness.md)");
+  command->add_option("--disturbance-suite", o->disturbance_suite, "suite of the robustness sweep (default unseen)");
+  command->add_option("--disturbance-kinds", o->disturbance_kinds,
+                      "comma-separated disturbances of the sweep: push, velocity-noise, grid-dropout, grid-spurious, "
+                      "localisation, latency (default: all the walker has)");
   const std::string command_line = CommandLine(argc, argv);
   command->callback([o, command_line]() {
     const auto begin = std::chrono::steady_clock::now();
@@ -305,6 +430,7 @@ figures/*.png and *.svg, report.html.)");
         if (other.name == method.name) Fail("evaluate: two methods are named '" + method.name + "' (use NAME=PATH)");
       evaluation.methods.push_back(std::move(method));
     }
+    if (o->disturbances) DisturbanceKinds(*o);  // a bad kind fails before anything runs
     std::error_code error;
     fs::create_directories(o->out, error);
     if (error) Fail("evaluate: cannot create " + o->out + ": " + error.message());
@@ -338,6 +464,7 @@ figures/*.png and *.svg, report.html.)");
     if (!o->quiet)
       std::fprintf(stderr, "carrot evaluate: wrote results.json and results.md to %s (%d of %d runs failed), %.0f s\n",
                    o->out.c_str(), failed, count, evaluation.wall_s);
+    if (o->disturbances) RunRobustness(*o, evaluation);
     // One viewer page per suite (linked from report.html): a suite's traces are read lazily, so
     // the page opens as fast as its first scenario.
     for (const auto& suite : evaluation.suites) {

@@ -18,6 +18,12 @@ constexpr double kPositionScale = 10.0;   // m: the obstacle area is 10 x 10 m
 constexpr double kVelocityScale = 1.0;    // m/s: walking speeds stay below 1 m/s
 constexpr double kGoalDistanceScale = 15.0;  // m: the area's diagonal is 14.1 m
 constexpr double kTurnRateScale = 0.5;       // rad/s: the LMPC turns at most pi/16 per 0.4 s step (0.49 rad/s)
+constexpr uint64_t kNoiseStream = 0x6e6f697365ULL;  // the perception noise's own seed stream
+
+Eigen::Vector2d Rotated(const Eigen::Vector2d& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
 
 }  // namespace
 
@@ -103,14 +109,65 @@ const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed)
   first_step_ = true;
   solve_us_sum_ = 0.0;
   fallback_.Reset();
+  noise_rng_ = DeterministicRng(MixSeed(seed, kNoiseStream));
+  pending_.clear();
   Observe();
   return observation_;
 }
 
 void NavigationEnv::Observe() {
   const WalkerState& state = walker_.state();
-  ComputeLocalMap(scenario_.obstacles, state.com.position, state.heading, grid_, &local_map_);
-  FillObservation(scenario_, state, local_map_, first_step_ ? SubgoalAction{} : previous_action_, &observation_);
+  const PerceptionNoise& noise = episode_.perception;
+  if (noise.mislocalised()) {
+    error_centre_ = state.com.position;
+    const double ex = noise_rng_.Normal(0.0, noise.position_std);  // x, then y, then the heading
+    const double ey = noise_rng_.Normal(0.0, noise.position_std);
+    position_error_ = Eigen::Vector2d(ex, ey);
+    heading_error_ = noise_rng_.Normal(0.0, noise.heading_std);
+  }
+  perceived_ = Perceived(state);
+  ComputeLocalMap(scenario_.obstacles, perceived_.com.position, perceived_.heading, grid_, &local_map_);
+  if (noise.grid_noisy()) {
+    for (int row = 0; row < OccupancyGrid::kCells; ++row) {
+      for (int col = 0; col < OccupancyGrid::kCells; ++col) {
+        uint8_t& cell = local_map_.grid.at(row, col);
+        const double u = noise_rng_.Uniform(0.0, 1.0);
+        if (cell != 0 && u < noise.grid_dropout) cell = 0;
+        else if (cell == 0 && u < noise.grid_spurious) cell = 1;
+      }
+    }
+  }
+  FillObservation(scenario_, perceived_, local_map_, first_step_ ? SubgoalAction{} : previous_action_, &observation_);
+}
+
+WalkerState NavigationEnv::Perceived(const WalkerState& state) const {
+  if (!episode_.perception.mislocalised()) return state;
+  auto moved = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector2d(error_centre_ + position_error_ + Rotated(p - error_centre_, heading_error_));
+  };
+  WalkerState perceived = state;
+  perceived.com.position = moved(state.com.position);
+  perceived.com.velocity = Rotated(state.com.velocity, heading_error_);
+  perceived.stance_foot = moved(state.stance_foot);
+  perceived.heading = WrapAngle(state.heading + heading_error_);
+  return perceived;
+}
+
+Eigen::Vector2d NavigationEnv::Actual(const Eigen::Vector2d& perceived) const {
+  if (!episode_.perception.mislocalised()) return perceived;
+  return error_centre_ + Rotated(perceived - error_centre_ - position_error_, -heading_error_);
+}
+
+const SubgoalCommand& NavigationEnv::Delayed(const SubgoalCommand& command) {
+  if (episode_.action_latency <= 0) return command;
+  pending_.push_back(command);
+  if (static_cast<int>(pending_.size()) > episode_.action_latency) {
+    executed_ = pending_.front();
+    pending_.pop_front();
+  } else {
+    executed_ = pending_.front();  // the first command, until it is action_latency steps old
+  }
+  return executed_;
 }
 
 void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map,
@@ -135,16 +192,18 @@ void FillObservation(const Scenario& scenario, const WalkerState& state, const L
 }
 
 PlannerObservation NavigationEnv::planner_observation() const {
-  return PlannerObservation{&scenario_, walker_.state(), &local_map_, result_.steps,
+  return PlannerObservation{&scenario_, perceived_, &local_map_, result_.steps,
                             first_step_ ? SubgoalAction{} : previous_action_};
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
-  return Step(CommandFromAction(action, walker_.state(), subgoal_));
+  return Step(CommandFromAction(action, perceived_, subgoal_));
 }
 
-const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
+const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
   if (done()) return last_;  // an ended episode stays ended until Reset
+  const SubgoalCommand& command = Delayed(planned_command);
+  const bool mislocalised = episode_.perception.mislocalised();
   const int step = result_.steps;
   const WalkerState start = walker_.state();
 
@@ -163,7 +222,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
 
   for (int p = 0; p < periods_ && !collided && !reached; ++p) {
     const WalkerState& now = walker_.state();
-    SetWalkerState(now, &input);
+    SetWalkerState(Perceived(now), &input);
     const FootstepPlan& plan = controller_.Solve(input);
     last_status = plan.status;
     ++result_.solves;
@@ -174,12 +233,18 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     if (plan.status == FootstepStatus::kInfeasible) ++result_.solves_infeasible;
     if (plan.status == FootstepStatus::kSolverFailure) ++result_.solves_failed;
     if (plan.status == FootstepStatus::kNotConverged) ++result_.solves_not_converged;
+    FootstepPlan actual_plan;  // the plan in the world frame, when the controller worked on an estimate
+    if (mislocalised && IsUsable(plan.status)) {
+      actual_plan = plan;
+      for (int k = 0; k < plan.horizon; ++k) actual_plan.footsteps[k] = Actual(plan.footsteps[k]);
+    }
+    const FootstepPlan& walked = mislocalised ? actual_plan : plan;
     if (IsUsable(plan.status)) {
       planned = true;
-      footstep = plan.footsteps[0];
+      footstep = walked.footsteps[0];
       next_turn_rate = plan.turn_rates[0];
       walker_.Plan(footstep, next_turn_rate);
-      if (physical) fallback_.Remember(plan);
+      if (physical) fallback_.Remember(walked);
     } else if (p == 0 && has_fallback) {
       footstep = fallback_.footstep();
       next_turn_rate = fallback_.turn_rate();
@@ -188,8 +253,14 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& command) {
     }
     if (episode_.record_trace) {
       SolveRecord record{step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints, {}, {}};
-      if (IsUsable(plan.status)) record.footsteps.assign(plan.footsteps.begin(), plan.footsteps.begin() + plan.horizon);
+      if (IsUsable(plan.status)) record.footsteps.assign(walked.footsteps.begin(), walked.footsteps.begin() + plan.horizon);
       controller_.LastHalfPlanes(&record.half_planes);
+      if (mislocalised) {
+        for (auto& half_plane : record.half_planes) {
+          half_plane.point = Actual(half_plane.point);
+          half_plane.normal = Rotated(half_plane.normal, -heading_error_);
+        }
+      }
       result_.trace.solves.push_back(std::move(record));
     }
     for (int s = 0; s < episode_.collision_substeps; ++s) {

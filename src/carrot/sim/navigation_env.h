@@ -7,6 +7,7 @@
 // Every planner drives the same env: a policy steps it with an action a = (d_c, phi_c); a
 // model-based planner with a full SubgoalCommand whose `action` field is what the reward sees.
 #include <array>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,22 @@
 #include "carrot/planners/subgoal_planner.h"
 #include "carrot/rl/reward.h"
 #include "carrot/sim/walker.h"
+#include "carrot/world/generator.h"
 
 namespace carrot {
+
+// What the robot perceives wrongly (`carrot evaluate --disturbances`, docs/evaluation.md); all
+// off by default. A localisation error is one rigid offset of the robot's pose estimate, drawn at
+// each step start and held for the step: the planner, its observation and the footstep controller
+// all work from the estimate, the walker and the collision test from the true pose.
+struct PerceptionNoise {
+  double grid_dropout = 0.0;   // chance that an occupied grid cell reads free
+  double grid_spurious = 0.0;  // chance that a free grid cell reads occupied
+  double position_std = 0.0;   // std of the position estimate's error, m, per axis
+  double heading_std = 0.0;    // std of the heading estimate's error, rad
+  bool grid_noisy() const { return grid_dropout > 0.0 || grid_spurious > 0.0; }
+  bool mislocalised() const { return position_std > 0.0 || heading_std > 0.0; }
+};
 
 struct EpisodeParams {
   int max_steps = 150;            // T_max: 150 steps = 60 s (SPEC 7)
@@ -27,6 +42,10 @@ struct EpisodeParams {
   int collision_substeps = 5;     // CoM path samples per control period (every 0.01 s at 20 Hz)
   bool record_trace = false;      // keep the full trajectory (for --out)
   double discount = 0.99;         // gamma of EpisodeDiagnostics::discounted_return (SAC's gamma, SPEC 10)
+  PerceptionNoise perception;     // off by default
+  // Walking steps between a planner's command and the step that walks it (0: the same step). Until
+  // the first command is that old, the first one is walked.
+  int action_latency = 0;
 };
 
 // The scalar part of the state, in this order (SI units, world frame).
@@ -191,6 +210,11 @@ class NavigationEnv {
 
  private:
   void Observe();
+  // The pose estimate: `state` moved by this step's localisation error (`state` itself when none).
+  WalkerState Perceived(const WalkerState& state) const;
+  // A point of the estimate's frame back in the world (the inverse of Perceived's move).
+  Eigen::Vector2d Actual(const Eigen::Vector2d& perceived) const;
+  const SubgoalCommand& Delayed(const SubgoalCommand& command);
 
   FootstepController& controller_;
   Walker& walker_;
@@ -212,6 +236,15 @@ class NavigationEnv {
   bool first_step_ = true;
   double solve_us_sum_ = 0.0;
   PlanFallback fallback_;  // walkers whose falls are physical only
+
+  // Disturbances of perception and timing (EpisodeParams::perception, action_latency).
+  DeterministicRng noise_rng_{0};
+  WalkerState perceived_;                        // the estimate at the step start
+  Eigen::Vector2d error_centre_ = Eigen::Vector2d::Zero();  // true CoM the error rotates about
+  Eigen::Vector2d position_error_ = Eigen::Vector2d::Zero();
+  double heading_error_ = 0.0;
+  std::deque<SubgoalCommand> pending_;           // commands not walked yet (action latency)
+  SubgoalCommand executed_;
 };
 
 }  // namespace carrot

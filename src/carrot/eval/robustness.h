@@ -1,0 +1,81 @@
+#pragma once
+// `carrot evaluate --disturbances` (docs/evaluation.md, "Robustness"): every method on one suite
+// under each disturbance at several levels, and the table of what happened (robustness.json,
+// robustness.md). Running the methods is the CLI's job, as for the main tables.
+#include <string>
+#include <vector>
+
+#include "carrot/eval/metrics.h"
+
+namespace carrot {
+
+inline constexpr int kRobustnessFormatVersion = 1;
+
+// One kind of disturbance and the levels the sweep runs it at (level 0 is the undisturbed run).
+struct DisturbanceSweep {
+  std::string name;         // push, velocity-noise, grid-dropout, grid-spurious, localisation, latency
+  std::string unit;         // of the level
+  std::string description;  // one line for the tables
+  std::vector<double> levels;
+};
+
+// The sweep's disturbances and levels (docs/evaluation.md lists them with their reasons).
+const std::vector<DisturbanceSweep>& DisturbanceSweeps();
+const DisturbanceSweep* FindDisturbance(const std::string& name);
+
+// The `carrot run` options that apply `disturbance` at `level` (empty at level 0).
+std::vector<std::string> DisturbanceRunArguments(const std::string& disturbance, double level);
+
+// The share of steps pushed, and the heading error that goes with a position error.
+inline constexpr double kPushProbability = 0.25;        // per walking step
+inline constexpr double kHeadingErrorPerMetre = 0.698;  // rad of heading std per m of position std: 5 cm <-> 2 deg
+
+// Why an episode that collided did: the strongest sign in its LMPC statuses.
+enum class CollisionCause {
+  kVerified,        // every solve verified optimal without slack: the disturbance acted between solves or on a wrong pose
+  kSlack,           // an obstacle constraint used its slack
+  kNoVerifiedPlan,  // a solve was infeasible, failed or stopped at its iteration limit, or the walker walked on an old plan
+};
+const char* CollisionCauseName(CollisionCause cause);
+CollisionCause CauseOfCollision(const EpisodeResult& episode);
+
+struct RobustnessRow {
+  std::string method;
+  std::string disturbance;
+  double level = 0.0;
+  std::string error;  // empty: the run finished
+  int episodes = 0;
+  double success_rate = 0.0;  // 0..1 over every episode
+  int collisions = 0;
+  int falls = 0;
+  int timeouts = 0;
+  int collisions_verified = 0;  // by cause (CauseOfCollision)
+  int collisions_slack = 0;
+  int collisions_no_plan = 0;
+  double mean_steps = 0.0;
+};
+
+RobustnessRow SummariseRobustness(const std::string& method, const std::string& disturbance, double level,
+                                  const std::vector<EpisodeResult>& episodes);
+
+struct Robustness {
+  std::string date;
+  std::string machine;
+  std::string suite;
+  std::string walker = "lip";
+  int trials = 4;
+  uint64_t seed = 1;
+  std::vector<std::string> methods;
+  std::vector<std::string> disturbances;
+  std::vector<RobustnessRow> rows;  // level 0 appears once per disturbance (the same undisturbed run)
+};
+
+// The highest level at which `method` still solves at least `rate` under `disturbance`, going up
+// from level 0 until the first level below it; negative when even level 0 is below.
+double LastLevelAtOrAbove(const Robustness& robustness, const std::string& method, const std::string& disturbance,
+                          double rate);
+
+std::string RobustnessJson(const Robustness& robustness);
+std::string RobustnessMarkdown(const Robustness& robustness);
+
+}  // namespace carrot
