@@ -152,6 +152,48 @@ TEST(MujocoWalker, TurnsAtTheMaximumRateAndWalksStraightUnderPushes) {
   EXPECT_GT(pushes, 10);  // about one step in four
 }
 
+// Walks the goal-direct LMPC straight ahead for `steps` walking steps; returns the walker.
+std::unique_ptr<MujocoWalker> WalkStraight(const MujocoWalkerParams& params, int steps) {
+  auto walker = MakeWalker(params);
+  Lmpc lmpc;
+  NavigationEnv env(lmpc, *walker);
+  Scenario scenario;
+  scenario.name = "straight";
+  scenario.goal = Eigen::Vector2d(20.0, 0.0);
+  GoalDirectPlanner planner;
+  env.Reset(scenario, 3);
+  planner.Reset(scenario, 3);
+  for (int step = 0; step < steps && !env.done(); ++step) env.Step(planner.Plan(env.planner_observation()));
+  return walker;
+}
+
+TEST(MujocoWalker, AModelMismatchChangesTheSimulatedBodyNotTheControllersModel) {
+  const auto nominal = WalkStraight({}, 11);
+  MujocoWalkerParams heavy;
+  heavy.torso_mass_scale = 1.2;
+  const auto mismatched = WalkStraight(heavy, 11);
+  const BodyFacts facts = nominal->facts(), heavy_facts = mismatched->facts();
+  EXPECT_DOUBLE_EQ(heavy_facts.total_mass, facts.total_mass);  // the controller's model is the loaded one
+  double torso = 0.0;
+  for (size_t b = 0; b < facts.body_names.size(); ++b)
+    if (facts.body_names[b] == "torso") torso = facts.body_masses[b];
+  ASSERT_GT(torso, 0.0);
+  EXPECT_NEAR(heavy_facts.simulated_total_mass, facts.total_mass + 0.2 * torso, 1e-9);
+  EXPECT_DOUBLE_EQ(facts.simulated_total_mass, facts.total_mass);
+  // A 20 % heavier torso still walks, on a path that differs from the nominal one.
+  EXPECT_FALSE(mismatched->fallen());
+  EXPECT_GT((mismatched->state().com.position - nominal->state().com.position).norm(), 1e-3);
+  EXPECT_GT(mismatched->state().com.position.x(), 2.0);
+
+  // On ice the same walk slips: landings stray from their footsteps, or the walker falls.
+  MujocoWalkerParams ice;
+  ice.floor_friction = 0.05;
+  const auto slipping = WalkStraight(ice, 11);
+  double worst = 0.0;
+  for (const Landing& landing : slipping->landings()) worst = std::max(worst, (landing.actual - landing.planned).norm());
+  EXPECT_TRUE(slipping->fallen() || worst > 0.05) << "largest landing error " << worst;
+}
+
 TEST(MujocoWalker, FallsAreDetectedPhysically) {
   MujocoWalkerParams params;
   params.disturbances.push_probability = 1.0;

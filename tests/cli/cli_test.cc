@@ -369,6 +369,12 @@ TEST(Cli, EvaluateDisturbancesWritesTheRobustnessTableAndFigures) {
   const CommandResult bad = RunCarrot(common + " --disturbance-kinds push,wind", true);
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("unknown disturbance 'wind'"), std::string::npos) << bad.output;
+  const CommandResult lip_mass = RunCarrot(common + " --disturbance-kinds torso-mass", true);
+  EXPECT_NE(lip_mass.exit_code, 0);
+  EXPECT_NE(lip_mass.output.find("the lip walker has no torso-mass"), std::string::npos) << lip_mass.output;
+  const CommandResult run_mass = RunCarrot("run --planner lmpc --suite " + (root / "tiny").string() + " --torso-mass-scale 1.2", true);
+  EXPECT_NE(run_mass.exit_code, 0);
+  EXPECT_NE(run_mass.output.find("need --walker mujoco"), std::string::npos) << run_mass.output;
 }
 
 TEST(Cli, ViewWritesOnePageAndNamesUnreadableTraces) {

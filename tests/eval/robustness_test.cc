@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "test_episodes.h"
@@ -15,9 +16,11 @@ TEST(Robustness, EveryDisturbanceStartsUndisturbedAndHasRunArguments) {
   ASSERT_FALSE(DisturbanceSweeps().empty());
   for (const auto& sweep : DisturbanceSweeps()) {
     ASSERT_GE(sweep.levels.size(), 2u) << sweep.name;
-    EXPECT_EQ(sweep.levels.front(), 0.0) << sweep.name;
-    EXPECT_TRUE(DisturbanceRunArguments(sweep.name, 0.0).empty()) << sweep.name;
-    EXPECT_FALSE(DisturbanceRunArguments(sweep.name, sweep.levels[1]).empty()) << sweep.name;
+    EXPECT_NE(std::find(sweep.levels.begin(), sweep.levels.end(), sweep.nominal), sweep.levels.end()) << sweep.name;
+    EXPECT_TRUE(std::is_sorted(sweep.levels.begin(), sweep.levels.end())) << sweep.name;
+    EXPECT_TRUE(DisturbanceRunArguments(sweep.name, sweep.nominal).empty()) << sweep.name;
+    for (double level : sweep.levels)
+      if (level != sweep.nominal) EXPECT_FALSE(DisturbanceRunArguments(sweep.name, level).empty()) << sweep.name;
   }
   const auto localisation = DisturbanceRunArguments("localisation", 0.05);
   ASSERT_EQ(localisation.size(), 4u);
@@ -26,6 +29,11 @@ TEST(Robustness, EveryDisturbanceStartsUndisturbedAndHasRunArguments) {
   EXPECT_NEAR(std::stod(localisation[3]), 2.0 * 3.14159265358979 / 180.0, 1e-3);  // 5 cm with 2 degrees
   EXPECT_EQ(DisturbanceRunArguments("push", 0.1)[3], "0.1");
   EXPECT_EQ(FindDisturbance("no-such"), nullptr);
+  EXPECT_EQ(DisturbanceRunArguments("torso-mass", 1.2)[0], "--torso-mass-scale");
+  EXPECT_TRUE(FindDisturbance("torso-mass")->Has("mujoco"));
+  EXPECT_FALSE(FindDisturbance("torso-mass")->Has("lip"));
+  EXPECT_FALSE(FindDisturbance("velocity-noise")->Has("mujoco"));
+  EXPECT_TRUE(FindDisturbance("push")->Has("lip") && FindDisturbance("push")->Has("mujoco"));
 }
 
 TEST(Robustness, CollisionsAreSplitByTheirCause) {
@@ -79,11 +87,28 @@ Robustness Sweep() {
   return r;
 }
 
-TEST(Robustness, TheLastLevelAboveARateStopsAtTheFirstDrop) {
-  const Robustness r = Sweep();
-  EXPECT_DOUBLE_EQ(LastLevelAtOrAbove(r, "lmpc", "push", 0.8), 0.05);  // 0.7 at 0.1, even though 0.2 is back at 0.9
-  EXPECT_LT(LastLevelAtOrAbove(r, "sac-demo", "push", 0.8), 0.0);     // below at level 0
-  EXPECT_DOUBLE_EQ(LastLevelAtOrAbove(r, "sac-demo", "push", 0.5), 0.3);
+TEST(Robustness, TheLevelsAboveARateStopAtTheFirstDrop) {
+  Robustness r = Sweep();
+  const LevelRange lmpc = LevelsAtOrAbove(r, "lmpc", "push", 0.8);
+  EXPECT_TRUE(lmpc.held);
+  EXPECT_DOUBLE_EQ(lmpc.low, 0.0);
+  EXPECT_DOUBLE_EQ(lmpc.high, 0.05);  // 0.7 at 0.1, even though 0.2 is back at 0.9
+  EXPECT_FALSE(LevelsAtOrAbove(r, "sac-demo", "push", 0.8).held);  // below undisturbed
+  EXPECT_DOUBLE_EQ(LevelsAtOrAbove(r, "sac-demo", "push", 0.5).high, 0.3);
+
+  // A two-sided sweep goes outward from its nominal level both ways.
+  const double masses[5] = {0.5, 0.85, 0.95, 0.9, 0.6};  // levels 0.8 .. 1.2, nominal 1.0
+  for (int i = 0; i < 5; ++i) {
+    RobustnessRow row;
+    row.method = "lmpc";
+    row.disturbance = "torso-mass";
+    row.level = FindDisturbance("torso-mass")->levels[i];
+    row.success_rate = masses[i];
+    r.rows.push_back(row);
+  }
+  const LevelRange mass = LevelsAtOrAbove(r, "lmpc", "torso-mass", 0.8);
+  EXPECT_DOUBLE_EQ(mass.low, 0.9);
+  EXPECT_DOUBLE_EQ(mass.high, 1.1);
 }
 
 TEST(Robustness, JsonHasOneRowPerMethodDisturbanceAndLevel) {
@@ -103,7 +128,8 @@ TEST(Robustness, JsonHasOneRowPerMethodDisturbanceAndLevel) {
   const std::string md = RobustnessMarkdown(r);
   EXPECT_NE(md.find("| lmpc | 90.0 / 0 / 0 | 85.0 / 2 (0v 2s 0n) / 0 | failed |"), std::string::npos) << md;
   EXPECT_NE(md.find("| sac-demo | 60.0 / 0 / 0 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("below at 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("below undisturbed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("up to 0.05 |"), std::string::npos) << md;
 }
 
 }  // namespace

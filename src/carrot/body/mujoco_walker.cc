@@ -59,8 +59,12 @@ std::mutex& LoadMutex() {  // MuJoCo's XML compiler keeps global state
 
 struct MujocoWalker::Impl {
   MujocoWalkerParams params;
-  mjModel* model = nullptr;
+  mjModel* model = nullptr;  // what is simulated
   mjData* data = nullptr;
+  // Model mismatch (torso_mass_scale, floor_friction): the controller's model, the one loaded,
+  // whose state follows the simulated joints. Null without a mismatch: the controller uses model.
+  mjModel* nominal = nullptr;
+  mjData* nominal_data = nullptr;
   std::string source;  // the model file, for messages
   int nv = 0;
   int torso = -1;
@@ -70,7 +74,8 @@ struct MujocoWalker::Impl {
   std::vector<int> actuator_dof;  // dof driven by each actuator
   std::vector<int> actuator_qpos;
   std::vector<std::string> actuator_names;
-  double mass = 0.0;
+  double mass = 0.0;            // the controller's (the loaded model's) total mass, kg
+  double simulated_mass = 0.0;  // the simulated body's
   double beta = 0.0;
 
   // Workspace (no allocation in the 1 kHz loop).
@@ -124,6 +129,8 @@ struct MujocoWalker::Impl {
     renderer.reset();
     if (data != nullptr) mj_deleteData(data);
     if (model != nullptr) mj_deleteModel(model);
+    if (nominal_data != nullptr) mj_deleteData(nominal_data);
+    if (nominal != nullptr) mj_deleteModel(nominal);
   }
 
   static int Side(Stance s) { return s == Stance::kLeft ? 0 : 1; }
@@ -137,7 +144,26 @@ struct MujocoWalker::Impl {
   Eigen::Matrix3d TorsoRotation() const {
     return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data->xmat + 9 * torso);
   }
-  Eigen::Vector3d Com() const { return Eigen::Map<const Eigen::Vector3d>(data->subtree_com + 3 * torso); }
+  // What the controller computes with: the loaded model and its state (the simulated ones unless mismatched).
+  const mjModel* control_model() const { return nominal != nullptr ? nominal : model; }
+  mjData* control_data() const { return nominal_data != nullptr ? nominal_data : data; }
+  // Carries the simulated joint state into the controller's model and computes its positions
+  // (and with `velocities`, its velocity-dependent terms). Nothing to do without a mismatch.
+  void SyncControlModel(bool velocities) {
+    if (nominal == nullptr) return;
+    for (int i = 0; i < model->nq; ++i) nominal_data->qpos[i] = data->qpos[i];
+    for (int i = 0; i < nv; ++i) nominal_data->qvel[i] = data->qvel[i];
+    nominal_data->time = data->time;
+    if (velocities) {
+      mj_fwdPosition(nominal, nominal_data);
+      mj_fwdVelocity(nominal, nominal_data);
+    } else {
+      mj_kinematics(nominal, nominal_data);
+      mj_comPos(nominal, nominal_data);
+    }
+  }
+  // The CoM as the controller estimates it (from its model and the measured joints).
+  Eigen::Vector3d Com() const { return Eigen::Map<const Eigen::Vector3d>(control_data()->subtree_com + 3 * torso); }
   static double Yaw(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
   Status Load() {
@@ -190,6 +216,19 @@ struct MujocoWalker::Impl {
       actuator_names.push_back(mj_id2name(model, mjOBJ_ACTUATOR, i));
     }
     mass = mj_getTotalmass(model);
+    if (params.torso_mass_scale != 1.0 || params.floor_friction > 0.0) {
+      nominal = mj_copyModel(nullptr, model);
+      nominal_data = mj_makeData(nominal);
+      model->body_mass[torso] *= params.torso_mass_scale;
+      for (int i = 0; i < 3; ++i) model->body_inertia[3 * torso + i] *= params.torso_mass_scale;
+      if (params.floor_friction > 0.0) {
+        // MuJoCo takes the larger of two geoms' frictions: set the floor's and both soles'.
+        for (int geom : {floor_geom, sole_geom[0], sole_geom[1]}) model->geom_friction[3 * geom] = params.floor_friction;
+      }
+      // Derived quantities (body_subtreemass) follow the new masses.
+      mj_setConst(model, data);
+    }
+    simulated_mass = mj_getTotalmass(model);
     beta = std::sqrt(params.lip.gravity / params.lip.com_height);
 
     mass_matrix.resize(nv, nv);
@@ -236,6 +275,7 @@ struct MujocoWalker::Impl {
     data->qpos[2] -= std::min(SitePosition(0).z(), SitePosition(1).z());  // soles on the ground
     mj_kinematics(model, data);
     mj_comPos(model, data);
+    SyncControlModel(false);
     return Com().z();
   }
 
@@ -253,6 +293,7 @@ struct MujocoWalker::Impl {
     data->qpos[0] += position.x() - anchor.x();
     data->qpos[1] += position.y() - anchor.y();
     mj_forward(model, data);
+    SyncControlModel(true);
     return knee;
   }
 
@@ -303,16 +344,20 @@ struct MujocoWalker::Impl {
     if (rng.Uniform(0.0, 1.0) >= d.push_probability) return;
     push_start = rng.Uniform(0.0, std::max(0.0, params.lip.step_duration - params.push_duration));
     const double angle = rng.Uniform(-kPi, kPi);
-    const double force = mass * d.push_magnitude / params.push_duration;  // impulse = m dv
+    const double force = simulated_mass * d.push_magnitude / params.push_duration;  // impulse = m dv
     push_force = Eigen::Vector3d(force * std::cos(angle), force * std::sin(angle), 0.0);
     ++pushes;
   }
 
   void MeasureState() {
-    mj_subtreeVel(model, data);
+    mjData* measured = control_data();
+    if (nominal != nullptr) {
+      for (int i = 0; i < nv; ++i) measured->qvel[i] = data->qvel[i];
+    }
+    mj_subtreeVel(control_model(), measured);
     const Eigen::Vector3d com = Com();
     state.com.position = com.head<2>();
-    state.com.velocity = Eigen::Vector2d(data->subtree_linvel[3 * torso], data->subtree_linvel[3 * torso + 1]);
+    state.com.velocity = Eigen::Vector2d(measured->subtree_linvel[3 * torso], measured->subtree_linvel[3 * torso + 1]);
     state.heading = WrapAngle(Yaw(TorsoRotation()));
     state.stance = stance;
     state.stance_foot = SitePosition(stance_side()).head<2>();
@@ -356,15 +401,18 @@ struct MujocoWalker::Impl {
       swing_landed = true;
     }
 
-    mj_fullM(model, mass_matrix.data(), data->qM);
-    mj_jacSubtreeCom(model, data, jac_com.data(), torso);
-    mj_jacBody(model, data, jac_torso_lin.data(), jac_torso_rot.data(), torso);
+    SyncControlModel(true);
+    const mjModel* cm = control_model();
+    mjData* cd = control_data();
+    mj_fullM(cm, mass_matrix.data(), cd->qM);
+    mj_jacSubtreeCom(cm, cd, jac_com.data(), torso);
+    mj_jacBody(cm, cd, jac_torso_lin.data(), jac_torso_rot.data(), torso);
     for (int side = 0; side < 2; ++side) {
-      mj_jacSite(model, data, jac_foot_lin[side].data(), jac_foot_rot[side].data(), foot_site[side]);
+      mj_jacSite(cm, cd, jac_foot_lin[side].data(), jac_foot_rot[side].data(), foot_site[side]);
     }
     for (int i = 0; i < nv; ++i) {
       qvel[i] = data->qvel[i];
-      bias[i] = data->qfrc_bias[i] - data->qfrc_passive[i];
+      bias[i] = cd->qfrc_bias[i] - cd->qfrc_passive[i];
     }
 
     // Feet held on the ground.
@@ -515,6 +563,7 @@ struct MujocoWalker::Impl {
   void Stand(double seconds, bool count_time, bool over_left_foot = false) {
     standing = true;
     mj_forward(model, data);
+    SyncControlModel(true);
     balance_start = Com().head<2>();
     const Eigen::Vector2d middle = 0.5 * (SitePosition(0).head<2>() + SitePosition(1).head<2>());
     // Right above the left sole the right foot would have to pull: stop short of it.
@@ -613,8 +662,9 @@ double MujocoWalker::physics_wall_s() const { return impl_->physics_wall_s; }
 
 BodyFacts MujocoWalker::facts() const {
   BodyFacts facts;
-  const mjModel* model = impl_->model;
+  mjModel* model = impl_->nominal != nullptr ? impl_->nominal : impl_->model;  // the controller's model
   facts.total_mass = impl_->mass;
+  facts.simulated_total_mass = impl_->simulated_mass;
   facts.joints = model->nu;
   for (int b = 1; b < model->nbody; ++b) {
     facts.body_names.push_back(mj_id2name(model, mjOBJ_BODY, b));
@@ -623,7 +673,7 @@ BodyFacts MujocoWalker::facts() const {
   // The poses are measured on scratch data, leaving the walker's own state alone.
   Impl scratch;
   scratch.params = impl_->params;
-  scratch.model = impl_->model;
+  scratch.model = model;
   scratch.data = mj_makeData(model);
   scratch.torso = impl_->torso;
   scratch.foot_site = impl_->foot_site;

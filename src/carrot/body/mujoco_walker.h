@@ -27,6 +27,10 @@ struct MujocoWalkerParams {
   LipParams lip;                     // H = 1.0 m, T = 0.4 s (SPEC 4)
   DisturbanceParams disturbances;    // pushes: a velocity impulse applied as a force over push_duration
   double push_duration = 0.1;        // s
+  // Model mismatch (`carrot evaluate --disturbances`): the simulated body differs from the model
+  // the controller computes with. 1 and 0: none.
+  double torso_mass_scale = 1.0;     // simulated torso mass and inertia over the model's
+  double floor_friction = 0.0;       // sliding friction of the floor and both soles; 0: the model's
   double swing_height = 0.08;        // apex of the swing foot above the ground, m
   double landing_depth = 0.003;      // the swing reference ends this far below the ground, so the foot lands by contact, m
   double touchdown_phase = 0.5;      // a contact after this fraction of the step, within touchdown_distance of the
@@ -60,7 +64,8 @@ struct Landing {
 
 // Figures of the loaded model (docs/mujoco.md's table is checked against these by the tests).
 struct BodyFacts {
-  double total_mass = 0.0;        // kg
+  double total_mass = 0.0;        // kg, the model's (what the controller computes with)
+  double simulated_total_mass = 0.0;  // kg, the simulated body's (differs under a torso-mass mismatch)
   double straight_com_height = 0.0;    // m, legs straight, soles on the ground
   double straight_torso_height = 0.0;  // m, height of the torso frame (the hip axes) then
   double standing_knee = 0.0;          // rad, knee flexion of the initial pose (CoM at H)

@@ -123,6 +123,8 @@ void AddRunCommand(CLI::App& app) {
     double push_magnitude = 0.0;
     PerceptionNoise perception;
     int action_latency = 0;
+    double torso_mass_scale = 1.0;
+    double floor_friction = 0.0;
     bool json = false;
     bool quiet = false;
     int trace_trials = 1000;
@@ -171,6 +173,12 @@ void AddRunCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--action-latency", o->action_latency, "walking steps between a command and the step that walks it (default 0)")
       ->check(CLI::Range(0, 10));
+  command->add_option("--torso-mass-scale", o->torso_mass_scale,
+                      "--walker mujoco: simulated torso mass over the model's, which the controller keeps (default 1)")
+      ->check(CLI::Range(0.1, 10.0));
+  command->add_option("--floor-friction", o->floor_friction,
+                      "--walker mujoco: sliding friction of floor and soles (default: the model's, 1)")
+      ->check(CLI::Range(0.01, 10.0));
   command->add_option("--out", o->out, "folder for per-episode trajectories and summary.json");
   command->add_option("--trace-trials", o->trace_trials, "with --out: write trajectories of the first N trials only (default: all)")
       ->check(CLI::Range(0, 1000));
@@ -199,6 +207,10 @@ void AddRunCommand(CLI::App& app) {
     request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
     RequireMujocoForWalkerOptions("run", o->walker, o->walker_options);
     request.stack.mujoco = ResolveWalkerParams(o->walker_options);
+    if ((o->torso_mass_scale != 1.0 || o->floor_friction > 0.0) && o->walker != "mujoco")
+      Fail("run: --torso-mass-scale and --floor-friction need --walker mujoco");
+    request.stack.mujoco.torso_mass_scale = o->torso_mass_scale;
+    request.stack.mujoco.floor_friction = o->floor_friction;
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.episode.perception = o->perception;

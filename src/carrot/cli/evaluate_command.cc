@@ -245,13 +245,12 @@ std::string LevelName(double level) {
 }
 
 // The disturbance kinds the sweep runs: --disturbance-kinds, else every kind the walker has (the
-// MuJoCo walker has no velocity noise at touchdown).
+// MuJoCo walker has no velocity noise at touchdown, the LIP walker no body to mismatch).
 std::vector<std::string> DisturbanceKinds(const EvaluateOptions& o) {
   std::vector<std::string> kinds;
-  const bool mujoco = o.walker == "mujoco";
   if (o.disturbance_kinds.empty()) {
     for (const auto& sweep : DisturbanceSweeps())
-      if (!(mujoco && sweep.name == "velocity-noise")) kinds.push_back(sweep.name);
+      if (sweep.Has(o.walker)) kinds.push_back(sweep.name);
     return kinds;
   }
   for (const auto& kind : SplitList(o.disturbance_kinds)) {
@@ -260,7 +259,8 @@ std::vector<std::string> DisturbanceKinds(const EvaluateOptions& o) {
       for (const auto& sweep : DisturbanceSweeps()) known += (known.empty() ? "" : ", ") + sweep.name;
       Fail("evaluate: --disturbance-kinds: unknown disturbance '" + kind + "' (known: " + known + ")");
     }
-    if (mujoco && kind == "velocity-noise") Fail("evaluate: --disturbance-kinds: the mujoco walker has no velocity-noise");
+    if (!FindDisturbance(kind)->Has(o.walker))
+      Fail("evaluate: --disturbance-kinds: the " + o.walker + " walker has no " + kind);
     kinds.push_back(kind);
   }
   if (kinds.empty()) Fail("evaluate: --disturbance-kinds is empty");
@@ -299,7 +299,7 @@ void RunRobustness(const EvaluateOptions& o, const Evaluation& evaluation) {
   const fs::path runs = fs::path(o.out) / "robustness" / "runs";
   for (const auto& method : evaluation.methods) {
     robustness.methods.push_back(method.name);
-    // Level 0 of every kind is the undisturbed run: the main table's when it ran this suite.
+    // The nominal level of every kind is the undisturbed run: the main table's when it ran this suite.
     const MethodResult* main = evaluated ? evaluation.Find(method.name, suite.name) : nullptr;
     MethodResult baseline;
     if (main != nullptr) {
@@ -310,10 +310,11 @@ void RunRobustness(const EvaluateOptions& o, const Evaluation& evaluation) {
       baseline = RunOne(o, method, suite, job, ++index, count);
     }
     for (const auto& kind : kinds) {
-      for (double level : FindDisturbance(kind)->levels) {
+      const DisturbanceSweep& sweep = *FindDisturbance(kind);
+      for (double level : sweep.levels) {
         MethodResult disturbed;
         const MethodResult* result = &baseline;
-        if (level != 0.0) {
+        if (level != sweep.nominal) {
           RunJob job{method.name + " on " + suite.name + ", " + kind + " " + LevelName(level),
                      runs / (SafeName(method.name) + "-" + kind + "-" + LevelName(level) + ".json"), {},
                      DisturbanceRunArguments(kind, level)};

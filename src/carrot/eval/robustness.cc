@@ -30,7 +30,7 @@ const std::vector<DisturbanceSweep>& DisturbanceSweeps() {
        "velocity impulse in a random direction at a random time, on a quarter of the steps",
        {0.0, 0.05, 0.1, 0.2, 0.3}},
       {"velocity-noise", "m/s", "std of Gaussian noise added to the CoM velocity at each touchdown",
-       {0.0, 0.02, 0.05, 0.1}},
+       {0.0, 0.02, 0.05, 0.1}, 0.0, WalkerKinds::kLipOnly},
       {"grid-dropout", "share", "each occupied grid cell reads free with this chance", {0.0, 0.1, 0.2, 0.4}},
       {"grid-spurious", "share", "each free grid cell reads occupied with this chance", {0.0, 0.005, 0.01, 0.02}},
       {"localisation", "m",
@@ -38,6 +38,11 @@ const std::vector<DisturbanceSweep>& DisturbanceSweeps() {
        "redrawn each step",
        {0.0, 0.02, 0.05, 0.1, 0.2}},
       {"latency", "steps", "walking steps between a command and the step that walks it", {0.0, 1.0, 2.0, 4.0}},
+      {"torso-mass", "x model",
+       "simulated torso mass and inertia over the model's; the controller keeps the model's",
+       {0.8, 0.9, 1.0, 1.1, 1.2}, 1.0, WalkerKinds::kMujocoOnly},
+      {"friction", "coefficient", "sliding friction of the floor and soles (the model's: 1)",
+       {0.5, 0.75, 1.0, 1.25, 1.5}, 1.0, WalkerKinds::kMujocoOnly},
   };
   return sweeps;
 }
@@ -49,7 +54,8 @@ const DisturbanceSweep* FindDisturbance(const std::string& name) {
 }
 
 std::vector<std::string> DisturbanceRunArguments(const std::string& disturbance, double level) {
-  if (level == 0.0) return {};
+  const DisturbanceSweep* sweep = FindDisturbance(disturbance);
+  if (sweep == nullptr || level == sweep->nominal) return {};
   if (disturbance == "push")
     return {"--push-probability", Number(kPushProbability), "--push-magnitude", Number(level)};
   if (disturbance == "velocity-noise") return {"--velocity-noise", Number(level)};
@@ -58,6 +64,8 @@ std::vector<std::string> DisturbanceRunArguments(const std::string& disturbance,
   if (disturbance == "localisation")
     return {"--position-noise", Number(level), "--heading-noise", Number(kHeadingErrorPerMetre * level)};
   if (disturbance == "latency") return {"--action-latency", Number(level)};
+  if (disturbance == "torso-mass") return {"--torso-mass-scale", Number(level)};
+  if (disturbance == "friction") return {"--floor-friction", Number(level)};
   return {};
 }
 
@@ -110,17 +118,26 @@ RobustnessRow SummariseRobustness(const std::string& method, const std::string& 
   return row;
 }
 
-double LastLevelAtOrAbove(const Robustness& robustness, const std::string& method, const std::string& disturbance,
-                          double rate) {
+LevelRange LevelsAtOrAbove(const Robustness& robustness, const std::string& method, const std::string& disturbance,
+                           double rate) {
+  const DisturbanceSweep* sweep = FindDisturbance(disturbance);
+  const double nominal = sweep ? sweep->nominal : 0.0;
   std::map<double, double> by_level;
   for (const auto& row : robustness.rows)
-    if (row.method == method && row.disturbance == disturbance && row.error.empty()) by_level[row.level] = row.success_rate;
-  double last = -1.0;
-  for (const auto& [level, success] : by_level) {
-    if (success < rate) break;
-    last = level;
+    if (row.method == method && row.disturbance == disturbance)
+      by_level[row.level] = row.error.empty() ? row.success_rate : -1.0;  // a failed run ends the range
+  LevelRange range;
+  const auto at = by_level.find(nominal);
+  if (at == by_level.end() || at->second < rate) return range;
+  range.held = true;
+  range.low = range.high = nominal;
+  for (auto up = std::next(at); up != by_level.end() && up->second >= rate; ++up) range.high = up->first;
+  for (auto down = at; down != by_level.begin();) {
+    --down;
+    if (down->second < rate) break;
+    range.low = down->first;
   }
-  return last;
+  return range;
 }
 
 std::string RobustnessJson(const Robustness& r) {
@@ -170,7 +187,8 @@ std::string RobustnessJson(const Robustness& r) {
 std::string RobustnessMarkdown(const Robustness& r) {
   std::ostringstream md;
   md << "## Robustness (suite " << r.suite << ", " << r.walker << " walker, " << r.trials << " trials)\n\n"
-     << "Success % / collisions / falls per level. Collisions are split by their cause in the LMPC's statuses: "
+     << "Success % / collisions / falls per level, and the levels from the undisturbed one outward at which the "
+        "method keeps at least 80 %. Collisions are split by their cause in the LMPC's statuses: "
         "(v) every solve of the episode verified optimal without slack, (s) an obstacle constraint used its "
         "slack, (n) a solve without a verified plan.\n\n";
   for (const auto& name : r.disturbances) {
@@ -178,7 +196,7 @@ std::string RobustnessMarkdown(const Robustness& r) {
     if (sweep == nullptr) continue;
     md << "### " << name << " (" << sweep->unit << "): " << sweep->description << "\n\n| method |";
     for (double level : sweep->levels) md << ' ' << Number(level) << " |";
-    md << " last level >= 80 % |\n|---|";
+    md << " levels >= 80 % |\n|---|";
     for (size_t i = 0; i <= sweep->levels.size(); ++i) md << "---|";
     md << '\n';
     for (const auto& method : r.methods) {
@@ -199,8 +217,13 @@ std::string RobustnessMarkdown(const Robustness& r) {
           md << " / " << found->falls << " |";
         }
       }
-      const double last = LastLevelAtOrAbove(r, method, name, 0.8);
-      md << ' ' << (last < 0.0 ? std::string("below at 0") : Number(last)) << " |\n";
+      const LevelRange range = LevelsAtOrAbove(r, method, name, 0.8);
+      const bool two_sided = sweep->levels.front() < sweep->nominal;
+      md << ' '
+         << (!range.held  ? "below undisturbed"
+             : two_sided ? Number(range.low) + " to " + Number(range.high)
+                         : "up to " + Number(range.high))
+         << " |\n";
     }
     md << '\n';
   }

@@ -11,19 +11,25 @@ namespace carrot {
 
 inline constexpr int kRobustnessFormatVersion = 1;
 
-// One kind of disturbance and the levels the sweep runs it at (level 0 is the undisturbed run).
+// One kind of disturbance and the levels the sweep runs it at, the undisturbed one among them.
+enum class WalkerKinds { kBoth, kLipOnly, kMujocoOnly };
 struct DisturbanceSweep {
-  std::string name;         // push, velocity-noise, grid-dropout, grid-spurious, localisation, latency
+  std::string name;         // push, velocity-noise, grid-dropout, ..., torso-mass, friction
   std::string unit;         // of the level
   std::string description;  // one line for the tables
-  std::vector<double> levels;
+  std::vector<double> levels;  // ascending
+  double nominal = 0.0;        // the undisturbed level
+  WalkerKinds walkers = WalkerKinds::kBoth;
+  bool Has(const std::string& walker) const {
+    return walkers == WalkerKinds::kBoth || (walker == "mujoco") == (walkers == WalkerKinds::kMujocoOnly);
+  }
 };
 
 // The sweep's disturbances and levels (docs/evaluation.md lists them with their reasons).
 const std::vector<DisturbanceSweep>& DisturbanceSweeps();
 const DisturbanceSweep* FindDisturbance(const std::string& name);
 
-// The `carrot run` options that apply `disturbance` at `level` (empty at level 0).
+// The `carrot run` options that apply `disturbance` at `level` (empty at its nominal level).
 std::vector<std::string> DisturbanceRunArguments(const std::string& disturbance, double level);
 
 // The share of steps pushed, and the heading error that goes with a position error.
@@ -67,13 +73,17 @@ struct Robustness {
   uint64_t seed = 1;
   std::vector<std::string> methods;
   std::vector<std::string> disturbances;
-  std::vector<RobustnessRow> rows;  // level 0 appears once per disturbance (the same undisturbed run)
+  std::vector<RobustnessRow> rows;  // the nominal level appears once per disturbance (the same undisturbed run)
 };
 
-// The highest level at which `method` still solves at least `rate` under `disturbance`, going up
-// from level 0 until the first level below it; negative when even level 0 is below.
-double LastLevelAtOrAbove(const Robustness& robustness, const std::string& method, const std::string& disturbance,
-                          double rate);
+// The levels around the nominal one at which `method` still solves at least `rate` under
+// `disturbance`: from the nominal level outward, up to the last level before the first one below.
+struct LevelRange {
+  bool held = false;  // false: below `rate` even undisturbed
+  double low = 0.0, high = 0.0;
+};
+LevelRange LevelsAtOrAbove(const Robustness& robustness, const std::string& method, const std::string& disturbance,
+                           double rate);
 
 std::string RobustnessJson(const Robustness& robustness);
 std::string RobustnessMarkdown(const Robustness& robustness);
