@@ -241,6 +241,43 @@ TEST(Lmpc, FreeWalkHeadsForTheTarget) {
   EXPECT_GT(plan.predicted[1].velocity.y() * (-StanceSign(input.stance)), 0.0);
 }
 
+// The largest step-end velocity of a plan past SPEC 5's bounds shrunk by `margin` (negative: inside).
+double VelocityBoundExcess(const FootstepInput& input, const FootstepPlan& plan, const LmpcParams& p, double margin) {
+  LmpcParams tight = p;
+  tight.forward_velocity_min += margin;
+  tight.forward_velocity_max -= margin;
+  tight.lateral_velocity_min += margin;
+  tight.lateral_velocity_max -= margin;
+  tight.reach = 1e9;  // velocities only
+  return KinematicViolation(input, plan, tight);
+}
+
+TEST(Lmpc, AVelocityMarginKeepsThePlanInsideAndFallsBackToSpecBounds) {
+  const std::vector<Obstacle> none;
+  LmpcParams tightened;
+  tightened.velocity_margin = 0.05;
+  const LmpcParams spec;
+  int fell_back = 0, inside = 0, feasible = 0;
+  // Sweep the lateral velocity of the step in progress from a comfortable sway to one no step can catch.
+  for (double vy = 0.0; vy <= 0.6; vy += 0.01) {
+    FootstepInput input = WalkingInput(&none);
+    input.com.velocity.y() = vy * StanceSign(input.stance);  // toward the side the next step must turn back
+    Lmpc with_margin(tightened), without(spec);
+    const FootstepPlan& plain = without.Solve(input);
+    const FootstepPlan& plan = with_margin.Solve(input);
+    // The margin never costs feasibility: what SPEC 5's bounds can solve, the tightened LMPC solves.
+    EXPECT_EQ(IsUsable(plan.status), IsUsable(plain.status)) << "vy " << vy;
+    if (!IsUsable(plan.status)) continue;
+    ++feasible;
+    EXPECT_LE(KinematicViolation(input, plan, spec), 1e-5) << "vy " << vy;
+    if (VelocityBoundExcess(input, plan, spec, 0.05) <= 1e-5) ++inside;
+    else ++fell_back;
+  }
+  EXPECT_GT(inside, 5);     // most states keep 0.05 m/s inside every bound
+  EXPECT_GT(fell_back, 0);  // near the edge of the feasible set the solve used SPEC 5's bounds
+  EXPECT_LT(feasible, 61);  // and the sweep reached states no step can catch
+}
+
 TEST(Lmpc, TurningLimitsForwardSpeed) {
   const std::vector<Obstacle> none;
   FootstepInput input = WalkingInput(&none);

@@ -123,6 +123,7 @@ void AddRunCommand(CLI::App& app) {
     double push_magnitude = 0.0;
     PerceptionNoise perception;
     int action_latency = 0;
+    double velocity_margin = 0.0;
     double torso_mass_scale = 1.0;
     double floor_friction = 0.0;
     bool json = false;
@@ -173,6 +174,9 @@ void AddRunCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--action-latency", o->action_latency, "walking steps between a command and the step that walks it (default 0)")
       ->check(CLI::Range(0, 10));
+  command->add_option("--lmpc-velocity-margin", o->velocity_margin,
+                      "tighten the LMPC's walking-velocity bounds by this much first, m/s, falling back to SPEC 5's (default 0)")
+      ->check(CLI::Range(0.0, 0.15));
   command->add_option("--torso-mass-scale", o->torso_mass_scale,
                       "--walker mujoco: simulated torso mass over the model's, which the controller keeps (default 1)")
       ->check(CLI::Range(0.1, 10.0));
@@ -209,6 +213,7 @@ void AddRunCommand(CLI::App& app) {
     request.stack.mujoco = ResolveWalkerParams(o->walker_options);
     if ((o->torso_mass_scale != 1.0 || o->floor_friction > 0.0) && o->walker != "mujoco")
       Fail("run: --torso-mass-scale and --floor-friction need --walker mujoco");
+    request.stack.lmpc.velocity_margin = o->velocity_margin;
     request.stack.mujoco.torso_mass_scale = o->torso_mass_scale;
     request.stack.mujoco.floor_friction = o->floor_friction;
     request.episode.max_steps = o->max_steps;

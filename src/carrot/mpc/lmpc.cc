@@ -89,7 +89,8 @@ std::array<double, kMaxHorizon> Lmpc::GovernTurnRates(const std::array<double, k
   return rates;
 }
 
-void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan) const {
+void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan,
+                        double velocity_margin) const {
   const int steps = params_.horizon;
   const int n = variables();
   const int slack = 2 * steps;
@@ -162,13 +163,16 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
     AddGainRow(velocity_gain_[k + 1], steps, forward, 1.0, problem->constraints.row(row));
     double offset = forward.dot(free_velocity[k + 1]);
     const double forward_max = ForwardVelocityLimit(turn_rates[k]);
-    problem->lower(row) = params_.forward_velocity_min - offset;
-    problem->upper(row) = forward_max - offset;
+    // A tightening never empties a band: at most half its width.
+    double margin = std::clamp(velocity_margin, 0.0, 0.5 * std::max(0.0, forward_max - params_.forward_velocity_min));
+    problem->lower(row) = params_.forward_velocity_min + margin - offset;
+    problem->upper(row) = forward_max - margin - offset;
     ++row;
     AddGainRow(velocity_gain_[k + 1], steps, lateral, stance_sign, problem->constraints.row(row));
     offset = stance_sign * lateral.dot(free_velocity[k + 1]);
-    problem->lower(row) = params_.lateral_velocity_min - offset;
-    problem->upper(row) = params_.lateral_velocity_max - offset;
+    margin = std::clamp(velocity_margin, 0.0, 0.5 * (params_.lateral_velocity_max - params_.lateral_velocity_min));
+    problem->lower(row) = params_.lateral_velocity_min + margin - offset;
+    problem->upper(row) = params_.lateral_velocity_max - margin - offset;
     ++row;
 
     // Leg reachability: -l <= R(th_k)^T (f_k - p_k) <= l.
@@ -269,8 +273,19 @@ void Lmpc::Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, Footst
 
 const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
   const auto begin = std::chrono::steady_clock::now();
+  if (params_.velocity_margin > 0.0) {
+    SolveWithMargin(input, params_.velocity_margin);
+    if (plan_.status == FootstepStatus::kInfeasible) SolveWithMargin(input, 0.0);  // SPEC 5's bounds
+  } else {
+    SolveWithMargin(input, 0.0);
+  }
+  plan_.solve_time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count();
+  return plan_;
+}
+
+void Lmpc::SolveWithMargin(const FootstepInput& input, double velocity_margin) {
   FootstepPlan plan;
-  BuildProblem(input, &problem_, &plan);
+  BuildProblem(input, &problem_, &plan, velocity_margin);
   // Warm start (BLEIC is fast from a feasible point and slow from an infeasible one):
   // within a step, the previous answer; at a new step, the previous answer shifted by one
   // footstep with a kinematically consistent last footstep; else a feasible-by-construction rollout.
@@ -306,10 +321,7 @@ const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
   }
   has_solution_ = IsUsable(plan.status);
   if (!has_solution_) solution_.setZero(variables());
-  plan.solve_time_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count();
   plan_ = plan;
-  return plan_;
 }
 
 void Lmpc::LastHalfPlanes(std::vector<CbfHalfPlane>* out) const {

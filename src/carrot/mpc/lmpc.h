@@ -33,6 +33,11 @@ struct LmpcParams {
   // Try the previous solve's active set first (one KKT solve, returned only when verified
   // optimal); ALGLIB runs whenever the check fails. Off: every solve goes to ALGLIB.
   bool active_set_shortcut = true;
+  // Constraint tightening (ours, off by default; docs/evaluation.md, "Robustness"): the walking
+  // velocity bounds of the plan are first tightened by this much, m/s, on both sides, so that
+  // the state the next step starts from keeps room inside SPEC 5's bounds; when the tightened
+  // problem has no solution, the solve is repeated with SPEC 5's bounds. Never looser than SPEC 5.
+  double velocity_margin = 0.0;
 };
 
 class Lmpc final : public FootstepController {
@@ -47,7 +52,9 @@ class Lmpc final : public FootstepController {
   void LastHalfPlanes(std::vector<CbfHalfPlane>* out) const override;
 
   // Builds the QP for `input` without solving it (for tests and the IPOPT reference).
-  void BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan) const;
+  // `velocity_margin` tightens the walking-velocity rows (LmpcParams::velocity_margin).
+  void BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan,
+                    double velocity_margin = 0.0) const;
   // Fills predicted states and checks the hard constraints for a candidate z.
   void Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, FootstepPlan* plan) const;
   const LmpcParams& params() const { return params_; }
@@ -60,6 +67,8 @@ class Lmpc final : public FootstepController {
   // The commanded turning rates, each slowed to what the maneuverability bound allows (see .cc).
   std::array<double, kMaxHorizon> GovernTurnRates(const std::array<double, kMaxHorizon>& commanded, const ComState& x0,
                                                   double heading0) const;
+  // One build and solve into plan_ (without its solve time).
+  void SolveWithMargin(const FootstepInput& input, double velocity_margin);
   // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc).
   void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, Eigen::VectorXd* z) const;
 
