@@ -153,6 +153,25 @@ TEST(DemoMixing, RenderedGridsMatchTheEnvsGrids) {
   const torch::Tensor expected = learn::GridTensor(env.observation().grid);
   EXPECT_TRUE(torch::equal(b.next_grid, expected));
   EXPECT_GT(expected.sum().item<float>(), 0.0f);
+  // The second draw reads the kept bits: the same grids.
+  const learn::Batch again = learn::SampleBatch(online, nullptr, 0.0, 1, scenarios, rng);
+  EXPECT_TRUE(torch::equal(again.grid, b.grid));
+  EXPECT_TRUE(torch::equal(again.next_grid, expected));
+
+  // A transition that overwrites a full ring's slot gets its own grids, not the slot's old ones.
+  learn::ReplayBuffer one(1);
+  one.Add(t);
+  learn::SampleBatch(one, nullptr, 0.0, 1, scenarios, rng);
+  learn::OnlineTransition later = t;
+  later.scalars = t.next_scalars;
+  env.Step(SubgoalAction{2.0, -0.3});
+  env.Step(SubgoalAction{2.0, -0.3});
+  later.next_scalars = env.observation().scalars;
+  one.Add(later);
+  const learn::Batch overwritten = learn::SampleBatch(one, nullptr, 0.0, 1, scenarios, rng);
+  EXPECT_TRUE(torch::equal(overwritten.grid, expected));
+  EXPECT_TRUE(torch::equal(overwritten.next_grid, learn::GridTensor(env.observation().grid)));
+  EXPECT_FALSE(torch::equal(overwritten.next_grid, expected));
 }
 
 TEST(Cql, ConservativeGapOnAConstructedBatch) {

@@ -10,8 +10,12 @@ namespace carrot::learn {
 void ReplayBuffer::Add(const OnlineTransition& t) {
   if (static_cast<int>(data_.size()) < capacity_) {
     data_.push_back(t);
+    grids_.emplace_back();
+    next_grids_.emplace_back();
+    rendered_.push_back(0);
   } else {
     data_[next_] = t;
+    rendered_[next_] = 0;
   }
   next_ = (next_ + 1) % capacity_;
   ++added_;
@@ -26,6 +30,9 @@ std::vector<OnlineTransition> ReplayBuffer::Entries() const {
 
 void ReplayBuffer::Restore(const std::vector<OnlineTransition>& entries, int64_t added) {
   data_.clear();
+  grids_.clear();
+  next_grids_.clear();
+  rendered_.clear();
   next_ = 0;
   for (const auto& e : entries) Add(e);
   added_ = added;
@@ -49,6 +56,34 @@ void WriteScalars(const std::array<double, kScalarCount>& scalars, float* out) {
 }
 
 }  // namespace
+
+void ReplayBuffer::WriteGrids(int i, const std::vector<Scenario>& scenarios, float* grid, float* next_grid) const {
+  constexpr int kWords = OccupancyGrid::kSize / 64;
+  if (!rendered_[i]) {
+    const OnlineTransition& t = data_[i];
+    const Scenario& scenario = scenarios[t.scenario];
+    const OccupancyGridParams params;
+    LocalMap map;
+    auto pack = [&](const std::array<double, kScalarCount>& s, PackedGrid* out) {
+      ComputeLocalMap(scenario.obstacles, {s[kPositionX], s[kPositionY]}, s[kHeading], params, &map);
+      const uint8_t* cells = map.grid.cells().data();
+      for (int w = 0; w < kWords; ++w) {
+        uint64_t word = 0;
+        for (int b = 0; b < 64; ++b) word |= static_cast<uint64_t>(cells[64 * w + b] != 0) << b;
+        (*out)[w] = word;
+      }
+    };
+    pack(t.scalars, &grids_[i]);
+    pack(t.next_scalars, &next_grids_[i]);
+    rendered_[i] = 1;
+  }
+  auto unpack = [](const PackedGrid& bits, float* out) {
+    for (int w = 0; w < kWords; ++w)
+      for (int b = 0; b < 64; ++b) out[64 * w + b] = static_cast<float>((bits[w] >> b) & 1u);
+  };
+  unpack(grids_[i], grid);
+  unpack(next_grids_[i], next_grid);
+}
 
 torch::Tensor GridTensor(const OccupancyGrid& grid) {
   torch::Tensor t = torch::empty({1, 1, kGridSide, kGridSide});
@@ -83,12 +118,6 @@ Batch SampleBatch(const ReplayBuffer& online, const DemoDataset* demos, double r
   float* reward = b.reward.data_ptr<float>();
   float* not_done = b.not_done.data_ptr<float>();
   const RewardParams bounds;
-  const OccupancyGridParams grid_params;
-  LocalMap map;
-  auto render = [&](const Scenario& scenario, const std::array<double, kScalarCount>& s, float* out) {
-    ComputeLocalMap(scenario.obstacles, {s[kPositionX], s[kPositionY]}, s[kHeading], grid_params, &map);
-    WriteCells(map.grid.cells().data(), out);
-  };
   constexpr int kCells = OccupancyGrid::kSize;
   for (int row = 0; row < batch; ++row) {
     if (row < from_demos) {
@@ -109,10 +138,9 @@ Batch SampleBatch(const ReplayBuffer& online, const DemoDataset* demos, double r
       reward[row] = demos->rewards[i];
       not_done[row] = demos->terminals[i] ? 0.0f : 1.0f;
     } else {
-      const OnlineTransition& t = online.at(rng.UniformInt(0, online.size() - 1));
-      const Scenario& scenario = scenarios[t.scenario];
-      render(scenario, t.scalars, grid + row * kCells);
-      render(scenario, t.next_scalars, next_grid + row * kCells);
+      const int i = rng.UniformInt(0, online.size() - 1);
+      const OnlineTransition& t = online.at(i);
+      online.WriteGrids(i, scenarios, grid + row * kCells, next_grid + row * kCells);
       WriteScalars(t.scalars, scalars + row * kScalarCount);
       WriteScalars(t.next_scalars, next_scalars + row * kScalarCount);
       action[2 * row] = t.action[0];

@@ -3,9 +3,10 @@
 // demonstration set, and the batch that mixes a fraction rho of demonstrations.
 //
 // Online transitions do not store their occupancy grids: a grid is a pure function of the
-// scenario and the CoM pose (both stored), so it is rendered again when the transition is drawn
-// (about 8 us per grid). That keeps the buffer at about 200 bytes per transition, so the whole
-// buffer fits in a small checkpoint. Demonstrations keep the grids of their file.
+// scenario and the CoM pose (both stored), so it is rendered (about 8 us) the first time the
+// transition is drawn and then kept as 512 bytes of bits beside it. The checkpoint holds only
+// the transitions (about 200 bytes each), and a resumed run renders the grids again on demand,
+// bit for bit the same. Demonstrations keep the grids of their file.
 #include <torch/torch.h>
 
 #include <array>
@@ -14,6 +15,7 @@
 
 #include "carrot/data/demonstrations.h"
 #include "carrot/learn/networks.h"
+#include "carrot/perception/occupancy_grid.h"
 #include "carrot/world/generator.h"
 #include "carrot/world/scenario.h"
 
@@ -39,10 +41,17 @@ class ReplayBuffer {
   std::vector<OnlineTransition> Entries() const;
   void Restore(const std::vector<OnlineTransition>& entries, int64_t added);
   int64_t added() const { return added_; }
+  // The network-input grids (0/1 floats, 64 x 64 each) of transition i, rendered from
+  // `scenarios` the first time and from the kept bits after. Not thread-safe: callers that add
+  // and draw from two threads already hold one lock around both.
+  void WriteGrids(int i, const std::vector<Scenario>& scenarios, float* grid, float* next_grid) const;
 
  private:
+  using PackedGrid = std::array<uint64_t, OccupancyGrid::kSize / 64>;
   int capacity_;
   std::vector<OnlineTransition> data_;
+  mutable std::vector<PackedGrid> grids_, next_grids_;  // parallel to data_, valid where rendered_
+  mutable std::vector<uint8_t> rendered_;
   int next_ = 0;
   int64_t added_ = 0;
 };
