@@ -83,6 +83,13 @@ TrainBenchReport RunTrainBenchmark(const TrainBenchOptions& options) {
     batches.push_back(learn::SampleBatch(buffer, nullptr, 0.0, report.batch, scenarios, batch_rng));
   }
   report.batch_draw_ms = 1000.0 * Seconds(drawn) / options.batches;
+  {
+    // The same rows again: their grids are now kept as bits (learn/replay.h).
+    DeterministicRng again_rng(options.seed + 1);
+    const auto again = Clock::now();
+    for (int i = 0; i < options.batches; ++i) learn::SampleBatch(buffer, nullptr, 0.0, report.batch, scenarios, again_rng);
+    report.batch_redraw_ms = 1000.0 * Seconds(again) / options.batches;
+  }
 
   // CQL: the same batches (all treated as demonstrations), reference against fast update.
   {
@@ -204,6 +211,7 @@ std::string TrainBenchJson(const TrainBenchReport& report) {
   }
   json["train_batch"] = report.batch;
   json["train_batch_draw_ms"] = report.batch_draw_ms;
+  json["train_batch_redraw_ms"] = report.batch_redraw_ms;
   return json.dump(2);
 }
 
@@ -232,7 +240,8 @@ std::string TrainBenchText(const TrainBenchReport& report) {
     out << line;
   }
   out.precision(2);
-  out << "  drawing one batch (grids rendered again): " << report.batch_draw_ms << " ms\n";
+  out << "  drawing one batch, first draw of its rows (grids rendered): " << report.batch_draw_ms << " ms\n";
+  out << "  drawing the same rows again (grids kept as bits): " << report.batch_redraw_ms << " ms\n";
   return out.str();
 }
 

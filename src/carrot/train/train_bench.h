@@ -34,7 +34,8 @@ struct TrainBenchPair {
 struct TrainBenchReport {
   std::vector<TrainBenchPath> paths;
   std::vector<TrainBenchPair> others;
-  double batch_draw_ms = 0.0;  // drawing one batch of 64 (grids rendered again), one thread
+  double batch_draw_ms = 0.0;    // drawing one batch of 64, first draw of its rows (grids rendered), one thread
+  double batch_redraw_ms = 0.0;  // the same rows again (grids kept as bits)
   int batch = 64;
   double updates_per_step = 0.25;
 };
