@@ -12,15 +12,18 @@ namespace {
 
 using testing_episodes::Episode;
 
-TEST(Robustness, EveryDisturbanceStartsUndisturbedAndHasRunArguments) {
+TEST(Robustness, EveryDisturbanceHasItsNominalLevelAndRunArguments) {
   ASSERT_FALSE(DisturbanceSweeps().empty());
   for (const auto& sweep : DisturbanceSweeps()) {
     ASSERT_GE(sweep.levels.size(), 2u) << sweep.name;
     EXPECT_NE(std::find(sweep.levels.begin(), sweep.levels.end(), sweep.nominal), sweep.levels.end()) << sweep.name;
     EXPECT_TRUE(std::is_sorted(sweep.levels.begin(), sweep.levels.end())) << sweep.name;
     EXPECT_TRUE(DisturbanceRunArguments(sweep.name, sweep.nominal).empty()) << sweep.name;
-    for (double level : sweep.levels)
-      if (level != sweep.nominal) EXPECT_FALSE(DisturbanceRunArguments(sweep.name, level).empty()) << sweep.name;
+    for (double level : sweep.levels) {
+      if (level != sweep.nominal) {
+        EXPECT_FALSE(DisturbanceRunArguments(sweep.name, level).empty()) << sweep.name;
+      }
+    }
   }
   const auto localisation = DisturbanceRunArguments("localisation", 0.05);
   ASSERT_EQ(localisation.size(), 4u);
