@@ -393,10 +393,6 @@ class RecordingLmpc final : public FootstepController {
   Lmpc lmpc_;
 };
 
-Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double angle) {
-  return {std::cos(angle) * v.x() - std::sin(angle) * v.y(), std::sin(angle) * v.x() + std::cos(angle) * v.y()};
-}
-
 TEST(Disturbances, LocalisationErrorMovesWhatThePlannerSeesNotTheWalker) {
   RecordingLmpc lmpc;
   LipWalker walker;

@@ -145,7 +145,7 @@ struct MujocoWalker::Impl {
     return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data->xmat + 9 * torso);
   }
   // What the controller computes with: the loaded model and its state (the simulated ones unless mismatched).
-  const mjModel* control_model() const { return nominal != nullptr ? nominal : model; }
+  mjModel* control_model() const { return nominal != nullptr ? nominal : model; }
   mjData* control_data() const { return nominal_data != nullptr ? nominal_data : data; }
   // Carries the simulated joint state into the controller's model and computes its positions
   // (and with `velocities`, its velocity-dependent terms). Nothing to do without a mismatch.
@@ -662,7 +662,7 @@ double MujocoWalker::physics_wall_s() const { return impl_->physics_wall_s; }
 
 BodyFacts MujocoWalker::facts() const {
   BodyFacts facts;
-  mjModel* model = impl_->nominal != nullptr ? impl_->nominal : impl_->model;  // the controller's model
+  mjModel* model = impl_->control_model();
   facts.total_mass = impl_->mass;
   facts.simulated_total_mass = impl_->simulated_mass;
   facts.joints = model->nu;

@@ -238,12 +238,6 @@ MethodResult RunMethod(const EvaluateOptions& o, const MethodSpec& method, const
   return RunOne(o, method, suite, job, index, count);
 }
 
-std::string LevelName(double level) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", level);
-  return text;
-}
-
 // The disturbance kinds the sweep runs: --disturbance-kinds, else every kind the walker has (the
 // MuJoCo walker has no velocity noise at touchdown, the LIP walker no body to mismatch).
 std::vector<std::string> DisturbanceKinds(const EvaluateOptions& o) {
@@ -315,8 +309,8 @@ void RunRobustness(const EvaluateOptions& o, const Evaluation& evaluation) {
         MethodResult disturbed;
         const MethodResult* result = &baseline;
         if (level != sweep.nominal) {
-          RunJob job{method.name + " on " + suite.name + ", " + kind + " " + LevelName(level),
-                     runs / (SafeName(method.name) + "-" + kind + "-" + LevelName(level) + ".json"), {},
+          RunJob job{method.name + " on " + suite.name + ", " + kind + " " + LevelText(level),
+                     runs / (SafeName(method.name) + "-" + kind + "-" + LevelText(level) + ".json"), {},
                      DisturbanceRunArguments(kind, level)};
           disturbed = RunOne(o, method, suite, job, ++index, count);
           result = &disturbed;

@@ -10,12 +10,6 @@
 namespace carrot {
 namespace {
 
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", value);
-  return text;
-}
-
 std::string Percent(double rate) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.1f", 100.0 * rate);
@@ -23,6 +17,12 @@ std::string Percent(double rate) {
 }
 
 }  // namespace
+
+std::string LevelText(double level) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", level);
+  return text;
+}
 
 const std::vector<DisturbanceSweep>& DisturbanceSweeps() {
   static const std::vector<DisturbanceSweep> sweeps = {
@@ -57,15 +57,15 @@ std::vector<std::string> DisturbanceRunArguments(const std::string& disturbance,
   const DisturbanceSweep* sweep = FindDisturbance(disturbance);
   if (sweep == nullptr || level == sweep->nominal) return {};
   if (disturbance == "push")
-    return {"--push-probability", Number(kPushProbability), "--push-magnitude", Number(level)};
-  if (disturbance == "velocity-noise") return {"--velocity-noise", Number(level)};
-  if (disturbance == "grid-dropout") return {"--grid-dropout", Number(level)};
-  if (disturbance == "grid-spurious") return {"--grid-spurious", Number(level)};
+    return {"--push-probability", LevelText(kPushProbability), "--push-magnitude", LevelText(level)};
+  if (disturbance == "velocity-noise") return {"--velocity-noise", LevelText(level)};
+  if (disturbance == "grid-dropout") return {"--grid-dropout", LevelText(level)};
+  if (disturbance == "grid-spurious") return {"--grid-spurious", LevelText(level)};
   if (disturbance == "localisation")
-    return {"--position-noise", Number(level), "--heading-noise", Number(kHeadingErrorPerMetre * level)};
-  if (disturbance == "latency") return {"--action-latency", Number(level)};
-  if (disturbance == "torso-mass") return {"--torso-mass-scale", Number(level)};
-  if (disturbance == "friction") return {"--floor-friction", Number(level)};
+    return {"--position-noise", LevelText(level), "--heading-noise", LevelText(kHeadingErrorPerMetre * level)};
+  if (disturbance == "latency") return {"--action-latency", LevelText(level)};
+  if (disturbance == "torso-mass") return {"--torso-mass-scale", LevelText(level)};
+  if (disturbance == "friction") return {"--floor-friction", LevelText(level)};
   return {};
 }
 
@@ -195,7 +195,7 @@ std::string RobustnessMarkdown(const Robustness& r) {
     const DisturbanceSweep* sweep = FindDisturbance(name);
     if (sweep == nullptr) continue;
     md << "### " << name << " (" << sweep->unit << "): " << sweep->description << "\n\n| method |";
-    for (double level : sweep->levels) md << ' ' << Number(level) << " |";
+    for (double level : sweep->levels) md << ' ' << LevelText(level) << " |";
     md << " levels >= 80 % |\n|---|";
     for (size_t i = 0; i <= sweep->levels.size(); ++i) md << "---|";
     md << '\n';
@@ -221,8 +221,8 @@ std::string RobustnessMarkdown(const Robustness& r) {
       const bool two_sided = sweep->levels.front() < sweep->nominal;
       md << ' '
          << (!range.held  ? "below undisturbed"
-             : two_sided ? Number(range.low) + " to " + Number(range.high)
-                         : "up to " + Number(range.high))
+             : two_sided ? LevelText(range.low) + " to " + LevelText(range.high)
+                         : "up to " + LevelText(range.high))
          << " |\n";
     }
     md << '\n';

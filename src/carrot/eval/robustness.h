@@ -29,6 +29,9 @@ struct DisturbanceSweep {
 const std::vector<DisturbanceSweep>& DisturbanceSweeps();
 const DisturbanceSweep* FindDisturbance(const std::string& name);
 
+// A level as the sweep writes it in `carrot run` options, run-file names and progress ("%g").
+std::string LevelText(double level);
+
 // The `carrot run` options that apply `disturbance` at `level` (empty at its nominal level).
 std::vector<std::string> DisturbanceRunArguments(const std::string& disturbance, double level);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "carrot/core/base64.h"
 #include "carrot/perception/occupancy_grid.h"
 
 namespace carrot::learn {
@@ -58,7 +59,6 @@ void WriteScalars(const std::array<double, kScalarCount>& scalars, float* out) {
 }  // namespace
 
 void ReplayBuffer::WriteGrids(int i, const std::vector<Scenario>& scenarios, float* grid, float* next_grid) const {
-  constexpr int kWords = OccupancyGrid::kSize / 64;
   if (!rendered_[i]) {
     const OnlineTransition& t = data_[i];
     const Scenario& scenario = scenarios[t.scenario];
@@ -66,20 +66,15 @@ void ReplayBuffer::WriteGrids(int i, const std::vector<Scenario>& scenarios, flo
     LocalMap map;
     auto pack = [&](const std::array<double, kScalarCount>& s, PackedGrid* out) {
       ComputeLocalMap(scenario.obstacles, {s[kPositionX], s[kPositionY]}, s[kHeading], params, &map);
-      const uint8_t* cells = map.grid.cells().data();
-      for (int w = 0; w < kWords; ++w) {
-        uint64_t word = 0;
-        for (int b = 0; b < 64; ++b) word |= static_cast<uint64_t>(cells[64 * w + b] != 0) << b;
-        (*out)[w] = word;
-      }
+      const std::vector<uint8_t> bytes = PackBits(map.grid.cells().data(), OccupancyGrid::kSize);
+      std::copy(bytes.begin(), bytes.end(), out->begin());
     };
     pack(t.scalars, &grids_[i]);
     pack(t.next_scalars, &next_grids_[i]);
     rendered_[i] = 1;
   }
-  auto unpack = [](const PackedGrid& bits, float* out) {
-    for (int w = 0; w < kWords; ++w)
-      for (int b = 0; b < 64; ++b) out[64 * w + b] = static_cast<float>((bits[w] >> b) & 1u);
+  auto unpack = [](const PackedGrid& bytes, float* out) {
+    for (int c = 0; c < OccupancyGrid::kSize; ++c) out[c] = static_cast<float>((bytes[c / 8] >> (c % 8)) & 1u);
   };
   unpack(grids_[i], grid);
   unpack(next_grids_[i], next_grid);

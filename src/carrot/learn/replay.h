@@ -47,7 +47,7 @@ class ReplayBuffer {
   void WriteGrids(int i, const std::vector<Scenario>& scenarios, float* grid, float* next_grid) const;
 
  private:
-  using PackedGrid = std::array<uint64_t, OccupancyGrid::kSize / 64>;
+  using PackedGrid = std::array<uint8_t, OccupancyGrid::kSize / 8>;  // core/base64.h's PackBits layout
   int capacity_;
   std::vector<OnlineTransition> data_;
   mutable std::vector<PackedGrid> grids_, next_grids_;  // parallel to data_, valid where rendered_

@@ -273,11 +273,9 @@ void Lmpc::Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, Footst
 
 const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
   const auto begin = std::chrono::steady_clock::now();
-  if (params_.velocity_margin > 0.0) {
-    SolveWithMargin(input, params_.velocity_margin);
-    if (plan_.status == FootstepStatus::kInfeasible) SolveWithMargin(input, 0.0);  // SPEC 5's bounds
-  } else {
-    SolveWithMargin(input, 0.0);
+  SolveWithMargin(input, params_.velocity_margin);
+  if (params_.velocity_margin > 0.0 && plan_.status == FootstepStatus::kInfeasible) {
+    SolveWithMargin(input, 0.0);  // SPEC 5's bounds
   }
   plan_.solve_time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count();
   return plan_;

@@ -20,11 +20,6 @@ constexpr double kGoalDistanceScale = 15.0;  // m: the area's diagonal is 14.1 m
 constexpr double kTurnRateScale = 0.5;       // rad/s: the LMPC turns at most pi/16 per 0.4 s step (0.49 rad/s)
 constexpr uint64_t kNoiseStream = 0x6e6f697365ULL;  // the perception noise's own seed stream
 
-Eigen::Vector2d Rotated(const Eigen::Vector2d& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
 }  // namespace
 
 void SetWalkerState(const WalkerState& state, FootstepInput* input) {
@@ -143,11 +138,11 @@ void NavigationEnv::Observe() {
 WalkerState NavigationEnv::Perceived(const WalkerState& state) const {
   if (!episode_.perception.mislocalised()) return state;
   auto moved = [&](const Eigen::Vector2d& p) {
-    return Eigen::Vector2d(error_centre_ + position_error_ + Rotated(p - error_centre_, heading_error_));
+    return Eigen::Vector2d(error_centre_ + position_error_ + Rotate(p - error_centre_, heading_error_));
   };
   WalkerState perceived = state;
   perceived.com.position = moved(state.com.position);
-  perceived.com.velocity = Rotated(state.com.velocity, heading_error_);
+  perceived.com.velocity = Rotate(state.com.velocity, heading_error_);
   perceived.stance_foot = moved(state.stance_foot);
   perceived.heading = WrapAngle(state.heading + heading_error_);
   return perceived;
@@ -155,18 +150,14 @@ WalkerState NavigationEnv::Perceived(const WalkerState& state) const {
 
 Eigen::Vector2d NavigationEnv::Actual(const Eigen::Vector2d& perceived) const {
   if (!episode_.perception.mislocalised()) return perceived;
-  return error_centre_ + Rotated(perceived - error_centre_ - position_error_, -heading_error_);
+  return error_centre_ + Rotate(perceived - error_centre_ - position_error_, -heading_error_);
 }
 
 const SubgoalCommand& NavigationEnv::Delayed(const SubgoalCommand& command) {
   if (episode_.action_latency <= 0) return command;
   pending_.push_back(command);
-  if (static_cast<int>(pending_.size()) > episode_.action_latency) {
-    executed_ = pending_.front();
-    pending_.pop_front();
-  } else {
-    executed_ = pending_.front();  // the first command, until it is action_latency steps old
-  }
+  executed_ = pending_.front();  // the first command stays until it is action_latency steps old
+  if (static_cast<int>(pending_.size()) > episode_.action_latency) pending_.pop_front();
   return executed_;
 }
 
@@ -258,7 +249,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
       if (mislocalised) {
         for (auto& half_plane : record.half_planes) {
           half_plane.point = Actual(half_plane.point);
-          half_plane.normal = Rotated(half_plane.normal, -heading_error_);
+          half_plane.normal = Rotate(half_plane.normal, -heading_error_);
         }
       }
       result_.trace.solves.push_back(std::move(record));
