@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fresh Debian machine -> dependencies, build, and the main job on the embedded default: the
 # paper's comparison (`carrot evaluate`): the LMPC baseline, the RRT-LMPC expert, the NMPC
-# baseline and every committed policy on the train and unseen suites, 4 trials each. The tables are printed; tables,
+# baseline and every committed policy on the train, unseen and stress suites, 4 trials each. The tables are printed; tables,
 # figures and report.html are written to out/evaluation/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
