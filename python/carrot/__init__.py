@@ -40,7 +40,7 @@ _SCALAR_BOUNDS = {
 
 
 def observation_space(batch=None):
-    """Dict(grid: uint8 {0,1} (64, 64), scalars: float64 (14,) raw SI values), optionally batched."""
+    """Dict(grid: uint8 {0,1} (64, 64), scalars: float64 (17,) raw SI values), optionally batched."""
     lead = () if batch is None else (batch,)
     low = np.array([_SCALAR_BOUNDS.get(n, (-math.inf, math.inf))[0] for n in SCALAR_NAMES])
     high = np.array([_SCALAR_BOUNDS.get(n, (-math.inf, math.inf))[1] for n in SCALAR_NAMES])
@@ -89,7 +89,7 @@ def generate_suite(kind, seed):
 
 
 def normalise_scalars(scalars):
-    """Raw scalars (..., 14) -> the networks' inputs (float32), as carrot's policies see them."""
+    """Raw scalars (..., 17) -> the networks' inputs (float32), as carrot's policies see them."""
     return _carrot.normalise_scalars(np.asarray(scalars, dtype=np.float64))
 
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "carrot/core/data_path.h"
 #include "carrot/data/collect.h"
 #include "carrot/world/generator.h"
 
@@ -44,6 +45,23 @@ const DemoDataset& SmallCollection() {
   return dataset;
 }
 
+// The version-3 memory columns of a collection are the env's: the steps walked, and a stall count
+// and retreat that follow ProgressMemory over each episode's goal distances.
+void ExpectProgressMemoryOfEachEpisode(const DemoDataset& d) {
+  ProgressMemory memory;
+  for (int i = 0; i < d.size(); ++i) {
+    const float* s = d.scalars.data() + static_cast<std::size_t>(i) * kScalarCount;
+    const float* next = d.next_scalars.data() + static_cast<std::size_t>(i) * kScalarCount;
+    if (d.step[i] == 0) memory.Reset(s[kGoalDistance]);
+    else memory.Update(s[kGoalDistance]);
+    EXPECT_EQ(s[kElapsedSteps], static_cast<float>(d.step[i])) << i;
+    EXPECT_EQ(next[kElapsedSteps], static_cast<float>(d.step[i] + 1)) << i;
+    EXPECT_EQ(s[kStallSteps], static_cast<float>(memory.steps_since_progress)) << i;
+    EXPECT_NEAR(s[kGoalRetreat], s[kGoalDistance] - memory.best_goal_distance, 1e-5) << i;
+    EXPECT_GE(s[kGoalRetreat], -ProgressMemory::kProgressStep - 1e-5) << i;
+  }
+}
+
 TEST(Demonstrations, CollectionHasConsistentTransitions) {
   const DemoDataset& d = SmallCollection();
   ASSERT_EQ(d.size(), 120);
@@ -66,6 +84,19 @@ TEST(Demonstrations, CollectionHasConsistentTransitions) {
   EXPECT_EQ(d.timeouts.back() + d.terminals.back(), 1);  // the cut (or a real end) closes the last one
   EXPECT_EQ(d.attributes.at("planner"), "rrt-lmpc");
   EXPECT_EQ(d.attributes.at("seed"), "3");
+  ExpectProgressMemoryOfEachEpisode(d);
+}
+
+// A file of observation version 2 (14 scalars per row, the committed fuzz seed) still reads: its
+// rows gain the version-3 columns, recomputed from each episode's goal distances.
+TEST(Demonstrations, VersionTwoFilesGainTheProgressMemory) {
+  const fs::path file = FindDataPath("fuzz/corpus/demonstrations/valid-three-transitions.h5");
+  auto read = ReadDemonstrations(file);
+  ASSERT_TRUE(read.ok()) << read.status().message();
+  const DemoDataset& d = read.value();
+  ASSERT_EQ(d.size(), 3);
+  ASSERT_EQ(d.scalars.size(), 3u * kScalarCount);
+  ExpectProgressMemoryOfEachEpisode(d);
 }
 
 TEST(Demonstrations, WriteThenReadIsIdentical) {

@@ -11,6 +11,7 @@
 #include "carrot/learn/max_pool.h"
 #include "carrot/learn/networks.h"
 #include "carrot/learn/policy.h"
+#include "carrot/learn/policy_impl.h"
 #include "carrot/learn/ppo.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/sac.h"
@@ -324,29 +325,59 @@ TEST(FastUpdate, EqualsTheReferenceUpdateWithSeparateEncoders) { ExpectFastUpdat
 TEST(FastUpdate, EqualsTheReferenceCqlUpdateWithSeparateEncoders) { ExpectFastUpdateEqualsReference(5.0); }
 
 // Observation version 1 networks (11 scalar inputs) read only the first 11 scalars; version 2
-// networks also read omega and the last command.
-TEST(PolicyFile, VersionOneNetworksIgnoreTheVersionTwoScalars) {
-  for (int inputs : {kScalarCountV1, static_cast<int>(kScalarCount)}) {
+// networks also read omega and the last command; version 3 networks also the progress memory.
+TEST(PolicyFile, EachObservationVersionReadsOnlyItsScalars) {
+  for (int version : {1, 2, 3}) {
     learn::SacConfig config;
-    config.network.scalar_inputs = inputs;
+    config.network.scalar_inputs = ObservationScalarCount(version);
     auto made = learn::MakeSacLearner(config, 5);
     ASSERT_TRUE(made.ok());
-    const fs::path file = TempFolder("inputs" + std::to_string(inputs)) / "policy.pt";
+    const fs::path file = TempFolder("inputs" + std::to_string(version)) / "policy.pt";
     ASSERT_TRUE(learn::WritePolicyFile(file, *made.value(), "{}").ok());
     auto policy = learn::Policy::Load(file);
     ASSERT_TRUE(policy.ok()) << policy.status().message();
+    EXPECT_EQ(ObservationVersion(policy.value()->impl().config.scalar_inputs), version);
     Observation observation;
-    observation.scalars = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 0.0, 0.0, 0.0};
-    const SubgoalAction before = policy.value()->Act(observation, false);
-    observation.scalars[kTurnRate] = 0.4;
-    observation.scalars[kPreviousDistance] = 3.0;
-    observation.scalars[kPreviousDirection] = -0.7;
-    const SubgoalAction after = policy.value()->Act(observation, false);
-    const double change = std::abs(after.distance - before.distance) + std::abs(after.direction - before.direction);
-    if (inputs == kScalarCountV1) {
-      EXPECT_EQ(change, 0.0);
-    } else {
-      EXPECT_GT(change, 1e-6);
+    observation.scalars = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    auto change = [&](auto edit) {
+      Observation changed = observation;
+      edit(changed.scalars);
+      const SubgoalAction a = policy.value()->Act(observation, false), b = policy.value()->Act(changed, false);
+      return std::abs(a.distance - b.distance) + std::abs(a.direction - b.direction);
+    };
+    const double version2 = change([](auto& s) {
+      s[kTurnRate] = 0.4;
+      s[kPreviousDistance] = 3.0;
+      s[kPreviousDirection] = -0.7;
+    });
+    const double version3 = change([](auto& s) {
+      s[kStallSteps] = 40;
+      s[kGoalRetreat] = 2.0;
+      s[kElapsedSteps] = 120;
+    });
+    if (version >= 2) EXPECT_GT(version2, 1e-6) << version;
+    else EXPECT_EQ(version2, 0.0) << version;
+    if (version >= 3) EXPECT_GT(version3, 1e-6) << version;
+    else EXPECT_EQ(version3, 0.0) << version;
+  }
+}
+
+// Every encoder layout trains a network of every observation version on the full-width batch:
+// each network reads only its version's scalars, so the last columns move nothing below it.
+TEST(FastUpdate, EveryLayoutTrainsEveryObservationVersion) {
+  for (const char* encoder : {"separate", "critics", "shared"}) {
+    for (int version : {1, 2, 3}) {
+      learn::SacConfig config;
+      config.encoder = encoder;
+      config.network.scalar_inputs = ObservationScalarCount(version);
+      learn::FastSacAgent a(config, 4), b(config, 4);
+      learn::Batch batch = RandomBatch(32, 9), changed = batch;
+      changed.scalars = batch.scalars.clone();
+      changed.scalars.narrow(1, kStallSteps, kScalarCount - kStallSteps).fill_(7.0);
+      const learn::SacLosses la = a.Update(batch), lb = b.Update(changed);
+      EXPECT_TRUE(std::isfinite(la.critic) && std::isfinite(la.actor)) << encoder << " " << version;
+      if (version < 3) EXPECT_EQ(la.critic, lb.critic) << encoder << " " << version;
+      else EXPECT_NE(la.critic, lb.critic) << encoder << " " << version;
     }
   }
 }

@@ -300,6 +300,57 @@ TEST(NavigationEnv, ObservationCarriesTheLastCommandAndTheTurnRate) {
   EXPECT_STREQ(ScalarNames()[kPreviousDirection], "phi_c_prev");
 }
 
+TEST(ProgressMemory, CountsStepsWithoutFiveCentimetresOfProgressAndSaturates) {
+  ProgressMemory memory;
+  memory.Reset(5.0);
+  memory.Update(4.97);  // 3 cm closer: not progress
+  EXPECT_EQ(memory.steps_since_progress, 1);
+  EXPECT_DOUBLE_EQ(memory.best_goal_distance, 5.0);
+  memory.Update(4.95);  // 5 cm below the best: progress
+  EXPECT_EQ(memory.steps_since_progress, 0);
+  EXPECT_DOUBLE_EQ(memory.best_goal_distance, 4.95);
+  memory.Update(6.0);  // backing away keeps the best
+  EXPECT_EQ(memory.steps_since_progress, 1);
+  EXPECT_DOUBLE_EQ(memory.best_goal_distance, 4.95);
+  for (int i = 0; i < 80; ++i) memory.Update(6.0);
+  EXPECT_EQ(memory.steps_since_progress, ProgressMemory::kStallCap);
+}
+
+// Observation version 3: standing still counts up the stall, walking to the goal resets it, and
+// the planner sees the same memory as the observation.
+TEST(NavigationEnv, ObservationRemembersProgressAndTheStepsWalked) {
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker);
+  const Observation& first = env.Reset(OneDisc(), 1);
+  EXPECT_EQ(first.scalars[kStallSteps], 0.0);
+  EXPECT_EQ(first.scalars[kGoalRetreat], 0.0);
+  EXPECT_EQ(first.scalars[kElapsedSteps], 0.0);
+  for (int t = 1; t <= 3; ++t) {
+    env.Step(SubgoalAction{0.0, 0.0});  // the subgoal is where the CoM is: step in place
+    const Observation& o = env.observation();
+    EXPECT_EQ(o.scalars[kStallSteps], t);
+    EXPECT_EQ(o.scalars[kElapsedSteps], t);
+    EXPECT_NEAR(o.scalars[kGoalRetreat], 0.0, ProgressMemory::kProgressStep);
+    EXPECT_EQ(env.planner_observation().progress.steps_since_progress, t);
+    EXPECT_DOUBLE_EQ(o.scalars[kGoalDistance] - env.planner_observation().progress.best_goal_distance,
+                     o.scalars[kGoalRetreat]);
+  }
+  bool progressed = false;
+  for (int t = 4; t <= 10 && !env.done(); ++t) {
+    env.Step(SubgoalAction{3.0, std::clamp(env.observation().scalars[kGoalBearing], -0.78, 0.78)});
+    progressed = progressed || env.observation().scalars[kStallSteps] == 0.0;
+    EXPECT_EQ(env.observation().scalars[kElapsedSteps], t);
+  }
+  EXPECT_TRUE(progressed);
+  const auto n = NormalisedScalars(env.observation());
+  EXPECT_FLOAT_EQ(n[kElapsedSteps], static_cast<float>(env.observation().scalars[kElapsedSteps] / 75.0 - 1.0));
+  EXPECT_FLOAT_EQ(n[kStallSteps], static_cast<float>(env.observation().scalars[kStallSteps] / 25.0 - 1.0));
+  EXPECT_EQ(ObservationVersion(kScalarCountV2), 2);
+  EXPECT_EQ(ObservationScalarCount(3), 17);
+  EXPECT_STREQ(ScalarNames()[kElapsedSteps], "steps");
+}
+
 // The diagnostics an episode accumulates, recomputed by hand from its recorded trace.
 TEST(NavigationEnv, DiagnosticsMatchTheRecordedTrace) {
   Lmpc lmpc;

@@ -27,7 +27,7 @@ warnings.simplefilter("ignore")  # the exporter's notes on script modules are no
 source, target = sys.argv[1], sys.argv[2]
 module = torch.jit.load(source)
 grid = torch.zeros(1, 64, 64)
-scalars = torch.zeros(1, 14, dtype=torch.float64)
+scalars = torch.zeros(1, 17, dtype=torch.float64)
 torch.onnx.export(module, (grid, scalars), target, input_names=["grid", "scalars"], output_names=["action"],
                   dynamic_axes={"grid": {0: "B"}, "scalars": {0: "B"}, "action": {0: "B"}}, opset_version=13)
 onnx.checker.check_model(onnx.load(target))
@@ -50,7 +50,7 @@ void AddExportCommand(CLI::App& app) {
   command->add_option("--out", o->out, "file to write; policy_contract.json goes into the same folder")->required();
   command->add_flag("--quiet", o->quiet, "no summary line on stderr");
   command->footer(
-      "The module maps raw observations to actions: forward(grid [B,64,64] of 0/1, scalars [B,14] raw SI) -> [B,2]\n"
+      "The module maps raw observations to actions: forward(grid [B,64,64] of 0/1, scalars [B,17] raw SI) -> [B,2]\n"
       "float64 (d_c m, phi_c rad), the deterministic action carrot takes. The contract lists the scalar order,\n"
       "units and normalisation, the grid geometry, the action bounds and the policy's provenance.");
   command->callback([o]() {

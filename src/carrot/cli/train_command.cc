@@ -3,6 +3,7 @@
 
 #include "carrot/cli/commands.h"
 #include "carrot/cli/common.h"
+#include "carrot/sim/navigation_env.h"
 #include "carrot/train/trainer.h"
 
 namespace carrot::cli {
@@ -73,11 +74,17 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   command->add_option("--max-policy-lag", o->max_policy_lag,
                       "--async: earned updates that may wait before the env blocks (default 4)")
       ->check(CLI::Range(0, 1000));
+  auto observation_version = std::make_shared<int>(2);
+  command->add_option("--observation-version", *observation_version,
+                      "networks' scalar inputs: 2 (default: 14 scalars) or 3 (adds the progress memory and the steps "
+                      "walked: 17; docs/mdp.md)")
+      ->check(CLI::IsMember({2, 3}));
   command->add_flag("--quiet", o->quiet, "no progress lines");
   auto max_alpha = std::make_shared<double>(0.1);
   command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 0.1, its start; 0: none)")
       ->check(CLI::NonNegativeNumber);
-  command->callback([o, random_steps, cql_weight, max_alpha]() {
+  command->callback([o, random_steps, cql_weight, max_alpha, observation_version]() {
+    o->sac.network.scalar_inputs = o->ppo.network.scalar_inputs = ObservationScalarCount(*observation_version);
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
     if (o->algo == "cql") {
       o->sac.cql_weight = *cql_weight;

@@ -101,6 +101,46 @@ bool LooksLikeHdf5(const std::filesystem::path& path) {
   return in.gcount() == 8 && std::equal(signature, signature + 8, "\x89HDF\r\n\x1a\n");
 }
 
+// Widens a version-2 dataset's scalar rows (14) to version 3 (17): the progress memory and the
+// steps walked, recomputed from each episode's goal distances in step order by the env's own
+// ProgressMemory (on the stored float32 values). Rows of one episode must be consecutive.
+Status AddProgressMemory(DemoDataset* dataset) {
+  const int n = dataset->size();
+  if (dataset->scalars.size() != static_cast<std::size_t>(n) * kScalarCountV2 ||
+      dataset->next_scalars.size() != dataset->scalars.size() || dataset->step.size() != static_cast<std::size_t>(n) ||
+      dataset->episode.size() != static_cast<std::size_t>(n)) {
+    return Status::Error("demonstration arrays have inconsistent lengths");
+  }
+  auto widen = [&](const std::vector<float>& narrow, int row, const ProgressMemory& memory, int steps, float* out) {
+    std::copy_n(narrow.begin() + static_cast<std::ptrdiff_t>(row) * kScalarCountV2, kScalarCountV2, out);
+    out[kStallSteps] = static_cast<float>(memory.steps_since_progress);
+    out[kGoalRetreat] = static_cast<float>(out[kGoalDistance] - memory.best_goal_distance);
+    out[kElapsedSteps] = static_cast<float>(steps);
+  };
+  std::vector<float> scalars(static_cast<std::size_t>(n) * kScalarCount), next(scalars.size());
+  ProgressMemory memory;
+  for (int i = 0; i < n; ++i) {
+    const float goal = dataset->scalars[static_cast<std::size_t>(i) * kScalarCountV2 + kGoalDistance];
+    const int step = dataset->step[i];
+    if (step == 0) {
+      memory.Reset(goal);
+    } else if (i > 0 && dataset->episode[i] == dataset->episode[i - 1] && step == dataset->step[i - 1] + 1) {
+      memory.Update(goal);
+    } else {
+      return Status::Error("row " + std::to_string(i) +
+                           ": an episode's rows are not consecutive steps from 0, so the version-3 progress memory "
+                           "cannot be recomputed: collect the demonstrations again with `carrot collect`");
+    }
+    widen(dataset->scalars, i, memory, step, scalars.data() + static_cast<std::size_t>(i) * kScalarCount);
+    ProgressMemory after = memory;
+    after.Update(dataset->next_scalars[static_cast<std::size_t>(i) * kScalarCountV2 + kGoalDistance]);
+    widen(dataset->next_scalars, i, after, step + 1, next.data() + static_cast<std::size_t>(i) * kScalarCount);
+  }
+  dataset->scalars = std::move(scalars);
+  dataset->next_scalars = std::move(next);
+  return Status::Ok();
+}
+
 }  // namespace
 
 void DemoDataset::Add(const Observation& observation, const SubgoalAction& action, double reward,
@@ -215,18 +255,23 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     }
     if (!int_attribute("transitions", &transitions)) return Status::Error(name + ": attribute 'transitions' missing");
     std::string scalar_names;
-    std::vector<std::string> expected(ScalarNames().begin(), ScalarNames().end());
-    if (!string_attribute("scalar_names", &scalar_names) || Split(scalar_names, ',') != expected) {
+    string_attribute("scalar_names", &scalar_names);
+    const std::vector<std::string> names = Split(scalar_names, ',');
+    const std::vector<std::string> expected(ScalarNames().begin(), ScalarNames().end());
+    const std::vector<std::string> version2(expected.begin(), expected.begin() + kScalarCountV2);
+    if (names != expected && names != version2) {
       return Status::Error(name + ": attribute 'scalar_names' does not match this carrot's observation layout (" +
-                           std::to_string(expected.size()) +
-                           " scalars, observation version 2): collect the demonstrations again with `carrot collect`");
+                           std::to_string(expected.size()) + " scalars, observation version 3, or the first " +
+                           std::to_string(kScalarCountV2) +
+                           " of version 2): collect the demonstrations again with `carrot collect`");
     }
+    const int width = static_cast<int>(names.size());
     std::string scenario_names;
     string_attribute("scenario_names", &scenario_names);
     dataset.scenario_names = Split(scenario_names, ',');
 
     int rows = static_cast<int>(transitions);
-    const std::vector<hsize_t> grid{64, 64}, scalars{kScalarCount}, actions{2}, none{};
+    const std::vector<hsize_t> grid{64, 64}, scalars{static_cast<hsize_t>(width)}, actions{2}, none{};
     for (Status s : {ReadColumn(file, name, "/observations/grid", grid, &rows, &dataset.grids),
                      ReadColumn(file, name, "/observations/scalars", scalars, &rows, &dataset.scalars),
                      ReadColumn(file, name, "/next_observations/grid", grid, &rows, &dataset.next_grids),
@@ -239,6 +284,9 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
                      ReadColumn(file, name, "/infos/step", none, &rows, &dataset.step),
                      ReadColumn(file, name, "/infos/scenario", none, &rows, &dataset.scenario)}) {
       if (!s.ok()) return s;
+    }
+    if (width == kScalarCountV2) {
+      if (Status widened = AddProgressMemory(&dataset); !widened.ok()) return Status::Error(name + ": " + widened.message());
     }
     const int attributes = root.getNumAttrs();
     for (int i = 0; i < attributes; ++i) {

@@ -2,9 +2,10 @@
 // Demonstration datasets (SPEC 9): transitions (s, a, r, s', terminal, timeout) in HDF5 with
 // D4RL-style names. Layout (docs/dataset.md), N transitions:
 //   /observations/grid         uint8   [N, 64, 64]  occupancy grid (perception/occupancy_grid.h)
-//   /observations/scalars      float32 [N, 14]      raw SI scalars, order of sim/navigation_env.h (version 2)
+//   /observations/scalars      float32 [N, 17]      raw SI scalars, order of sim/navigation_env.h (version 3;
+//                                                   files of version 2, with 14, gain the memory on reading)
 //   /next_observations/grid    uint8   [N, 64, 64]
-//   /next_observations/scalars float32 [N, 14]
+//   /next_observations/scalars float32 [N, 17]
 //   /actions                   float32 [N, 2]       (d_c m, phi_c rad)
 //   /rewards                   float32 [N]
 //   /terminals                 uint8   [N]          1: success, collision or fall (no bootstrap)
@@ -32,9 +33,9 @@ inline constexpr int kGridCells = OccupancyGrid::kSize;
 
 struct DemoDataset {
   std::vector<uint8_t> grids;         // N * 4096
-  std::vector<float> scalars;         // N * 11
+  std::vector<float> scalars;         // N * kScalarCount
   std::vector<uint8_t> next_grids;    // N * 4096
-  std::vector<float> next_scalars;    // N * 11
+  std::vector<float> next_scalars;    // N * kScalarCount
   std::vector<float> actions;         // N * 2
   std::vector<float> rewards;         // N
   std::vector<uint8_t> terminals;     // N

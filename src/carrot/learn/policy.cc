@@ -64,8 +64,9 @@ NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
   if (!(c.log_std_min < c.log_std_max)) throw std::runtime_error("network 'log_std_min' must be below 'log_std_max'");
   c.scalar_inputs = json.contains("scalar_inputs") ? IntIn(json["scalar_inputs"], "scalar_inputs", 0, kScalarCount)
                                                    : kScalarCountV1;  // absent: observation version 1
-  if (c.scalar_inputs != kScalarCountV1 && c.scalar_inputs != kScalarCount)
-    throw std::runtime_error("network 'scalar_inputs' must be 11 or 14, is " + std::to_string(c.scalar_inputs));
+  if (ObservationVersion(c.scalar_inputs) == 0)
+    throw std::runtime_error("network 'scalar_inputs' must be 11, 14 or 17 (observation version 1, 2 or 3), is " +
+                             std::to_string(c.scalar_inputs));
   return c;
 }
 
@@ -138,7 +139,7 @@ void PolicyPlanner::Reset(const Scenario&, uint64_t seed) { policy_->Seed(seed);
 
 SubgoalCommand PolicyPlanner::Plan(const PlannerObservation& observation) {
   FillObservation(*observation.scenario, observation.walker, *observation.local_map, observation.previous_action,
-                  &observation_);
+                  observation.progress, observation.step, &observation_);
   return CommandFromAction(policy_->Act(observation_, stochastic_), observation.walker, subgoal_);
 }
 

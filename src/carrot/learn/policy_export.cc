@@ -15,7 +15,8 @@ namespace carrot::learn {
 namespace {
 
 const std::array<const char*, kScalarCount> kScalarUnits = {"m",   "m", "m/s", "m/s", "rad", "-1 left stance, +1 right", "m",
-                                                            "rad", "m", "m",   "m",   "rad/s", "m", "rad"};
+                                                            "rad", "m", "m",   "m",   "rad/s", "m", "rad",
+                                                            "steps", "m", "steps"};
 
 std::string AttributeName(const std::string& parameter) {
   std::string name = parameter;
@@ -75,7 +76,7 @@ nlohmann::json Contract(const Policy& policy, const std::filesystem::path& polic
   j["carrot_version"] = kVersion;
   j["policy_file"] = policy_file.filename().string();
   j["policy_format_version"] = kPolicyFormatVersion;
-  j["observation_version"] = impl.config.scalar_inputs == kScalarCountV1 ? 1 : 2;
+  j["observation_version"] = ObservationVersion(impl.config.scalar_inputs);
   j["network"] = nlohmann::json::parse(impl.config.ToJson());
   j["metadata"] = impl.metadata.empty() ? nlohmann::json::object() : nlohmann::json::parse(impl.metadata);
   j["inputs"] = {

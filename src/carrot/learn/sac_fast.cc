@@ -99,7 +99,7 @@ SacLosses FastSacAgent::Update(const Batch& b) {
     torch::NoGradGuard no_grad;
     if (config_.critics_share_encoder()) {
       encoded = q1_->encoder()->forward(b.grid);
-      features1 = features2 = torch::cat({encoded, b.scalars}, 1);
+      features1 = features2 = torch::cat({encoded, ScalarInputs(b.scalars, config_.network)}, 1);
     } else {
       features1 = q1_->Features(b.grid, b.scalars);
       features2 = q2_->Features(b.grid, b.scalars);

@@ -28,4 +28,18 @@ SubgoalAction ActionTowards(const Eigen::Vector2d& target, const WalkerState& wa
   return action;
 }
 
+void ProgressMemory::Reset(double goal_distance) {
+  best_goal_distance = goal_distance;
+  steps_since_progress = 0;
+}
+
+void ProgressMemory::Update(double goal_distance) {
+  if (goal_distance <= best_goal_distance - kProgressStep) {
+    best_goal_distance = goal_distance;
+    steps_since_progress = 0;
+  } else {
+    steps_since_progress = std::min(steps_since_progress + 1, kStallCap);
+  }
+}
+
 }  // namespace carrot

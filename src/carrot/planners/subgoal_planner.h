@@ -12,6 +12,25 @@
 
 namespace carrot {
 
+// What the robot remembers of its own progress towards the goal (observation version 3,
+// docs/mdp.md): the smallest goal distance it has had at a step start, and how many steps ago
+// the goal distance last fell at least `kProgressStep` below the smallest before. A robot knows
+// both from its odometry. A memoryless policy that stands pressed against an obstacle sees the
+// same state at every step, so it commands the same blocked subgoal until the time-out; this
+// memory changes while it stands.
+struct ProgressMemory {
+  static constexpr double kProgressStep = 0.05;  // m
+  static constexpr int kStallCap = 50;           // steps; the count saturates there
+
+  double best_goal_distance = 0.0;
+  int steps_since_progress = 0;
+
+  // The first step start of an episode.
+  void Reset(double goal_distance);
+  // Every later step start.
+  void Update(double goal_distance);
+};
+
 // What a planner sees at the start of a step.
 struct PlannerObservation {
   const Scenario* scenario = nullptr;
@@ -19,6 +38,7 @@ struct PlannerObservation {
   const LocalMap* local_map = nullptr;
   int step = 0;
   SubgoalAction previous_action;  // the last command's action (zero before the first step)
+  ProgressMemory progress;        // updated at this step's start
 };
 
 // What it commands: a target for the MPC cost and the N turning rates, plus the same command

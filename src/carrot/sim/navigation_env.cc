@@ -18,6 +18,8 @@ constexpr double kPositionScale = 10.0;   // m: the obstacle area is 10 x 10 m
 constexpr double kVelocityScale = 1.0;    // m/s: walking speeds stay below 1 m/s
 constexpr double kGoalDistanceScale = 15.0;  // m: the area's diagonal is 14.1 m
 constexpr double kTurnRateScale = 0.5;       // rad/s: the LMPC turns at most pi/16 per 0.4 s step (0.49 rad/s)
+constexpr double kRetreatScale = 5.0;        // m: backing out of a trap seldom takes more
+constexpr double kStepsScale = 75.0;         // steps: half of T_max = 150 (so 0..150 maps to [-1, 1])
 constexpr uint64_t kNoiseStream = 0x6e6f697365ULL;  // the perception noise's own seed stream
 
 }  // namespace
@@ -33,8 +35,27 @@ void SetWalkerState(const WalkerState& state, FootstepInput* input) {
 
 const std::array<const char*, kScalarCount>& ScalarNames() {
   static const std::array<const char*, kScalarCount> names = {
-      "p_x", "p_y", "v_x", "v_y", "theta", "i_l", "d_g", "dtheta_g", "d_o", "G_x", "G_y", "omega", "d_c_prev", "phi_c_prev"};
+      "p_x", "p_y", "v_x", "v_y", "theta", "i_l", "d_g", "dtheta_g", "d_o", "G_x", "G_y", "omega", "d_c_prev", "phi_c_prev",
+      "stall_steps", "d_g_retreat", "steps"};
   return names;
+}
+
+int ObservationVersion(int scalar_inputs) {
+  switch (scalar_inputs) {
+    case kScalarCountV1: return 1;
+    case kScalarCountV2: return 2;
+    case kScalarCount: return 3;
+    default: return 0;
+  }
+}
+
+int ObservationScalarCount(int observation_version) {
+  switch (observation_version) {
+    case 1: return kScalarCountV1;
+    case 2: return kScalarCountV2;
+    case 3: return kScalarCount;
+    default: return 0;
+  }
 }
 
 std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScalarCount>& s) {
@@ -55,6 +76,10 @@ std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScal
   const Eigen::Vector2d previous = NormaliseAction({s[kPreviousDistance], s[kPreviousDirection]}, RewardParams{});
   out[kPreviousDistance] = static_cast<float>(previous.x());
   out[kPreviousDirection] = static_cast<float>(previous.y());
+  const double stall_half = 0.5 * ProgressMemory::kStallCap;
+  out[kStallSteps] = static_cast<float>((s[kStallSteps] - stall_half) / stall_half);
+  out[kGoalRetreat] = static_cast<float>(s[kGoalRetreat] / kRetreatScale);
+  out[kElapsedSteps] = static_cast<float>((s[kElapsedSteps] - kStepsScale) / kStepsScale);
   return out;
 }
 
@@ -73,6 +98,9 @@ const ScalarScaling& NetworkScalarScaling() {
     // NormaliseAction: 2 d_c / d_max - 1 and phi_c / phi_max.
     s.offset[kPreviousDistance] = s.scale[kPreviousDistance] = 0.5 * bounds.max_subgoal_distance;
     s.scale[kPreviousDirection] = bounds.max_subgoal_direction;
+    s.offset[kStallSteps] = s.scale[kStallSteps] = 0.5 * ProgressMemory::kStallCap;
+    s.scale[kGoalRetreat] = kRetreatScale;
+    s.offset[kElapsedSteps] = s.scale[kElapsedSteps] = kStepsScale;
     return s;
   }();
   return scaling;
@@ -132,7 +160,11 @@ void NavigationEnv::Observe() {
       }
     }
   }
-  FillObservation(scenario_, perceived_, local_map_, first_step_ ? SubgoalAction{} : previous_action_, &observation_);
+  const double goal_distance = (scenario_.goal - perceived_.com.position).norm();
+  if (result_.steps == 0) progress_.Reset(goal_distance);
+  else progress_.Update(goal_distance);
+  FillObservation(scenario_, perceived_, local_map_, first_step_ ? SubgoalAction{} : previous_action_, progress_,
+                  result_.steps, &observation_);
 }
 
 WalkerState NavigationEnv::Perceived(const WalkerState& state) const {
@@ -162,7 +194,8 @@ const SubgoalCommand& NavigationEnv::Delayed(const SubgoalCommand& command) {
 }
 
 void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map,
-                     const SubgoalAction& previous_action, Observation* out) {
+                     const SubgoalAction& previous_action, const ProgressMemory& progress, int steps,
+                     Observation* out) {
   out->grid = map.grid;
   const Eigen::Vector2d to_goal = scenario.goal - state.com.position;
   auto& s = out->scalars;
@@ -180,11 +213,14 @@ void FillObservation(const Scenario& scenario, const WalkerState& state, const L
   s[kTurnRate] = state.turn_rate;
   s[kPreviousDistance] = previous_action.distance;
   s[kPreviousDirection] = previous_action.direction;
+  s[kStallSteps] = progress.steps_since_progress;
+  s[kGoalRetreat] = s[kGoalDistance] - progress.best_goal_distance;
+  s[kElapsedSteps] = steps;
 }
 
 PlannerObservation NavigationEnv::planner_observation() const {
   return PlannerObservation{&scenario_, perceived_, &local_map_, result_.steps,
-                            first_step_ ? SubgoalAction{} : previous_action_};
+                            first_step_ ? SubgoalAction{} : previous_action_, progress_};
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {

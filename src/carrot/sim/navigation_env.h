@@ -67,10 +67,22 @@ enum ScalarIndex : int {
   kTurnRate,            // omega of the step in progress, rad/s (a yaw-rate gyro)
   kPreviousDistance,    // d_c of the last command, m (0 before the first step)
   kPreviousDirection,   // phi_c of the last command, rad (0 before the first step)
+  // Observation version 3 (docs/mdp.md): a memory of the robot's own progress (ProgressMemory in
+  // planners/subgoal_planner.h) and the steps walked, so a policy stalled against an obstacle does
+  // not see the same state at every step, and the time-out is a function of the state.
+  kStallSteps,          // steps since d_g last fell 5 cm below its smallest so far, capped at 50
+  kGoalRetreat,         // d_g minus its smallest value at a step start so far, m
+  kElapsedSteps,        // walking steps taken in this episode
   kScalarCount
 };
-// Version 1 observed the first 11 scalars (kGoalY and before): networks trained on it read only those.
+// Version 1 observed the first 11 scalars (kGoalY and before), version 2 the first 14
+// (kPreviousDirection and before): networks trained on them read only those.
 inline constexpr int kScalarCountV1 = kGoalY + 1;
+inline constexpr int kScalarCountV2 = kPreviousDirection + 1;
+// The observation version whose networks read `scalar_inputs` scalars (1, 2 or 3), or 0 if none.
+int ObservationVersion(int scalar_inputs);
+// The scalar count of observation version 1, 2 or 3 (0 for any other version).
+int ObservationScalarCount(int observation_version);
 const std::array<const char*, kScalarCount>& ScalarNames();
 
 struct Observation {
@@ -89,10 +101,12 @@ inline std::array<float, kScalarCount> NormalisedScalars(const Observation& obse
 // The walker-state fields of a footstep controller's input (everything but target, turns, obstacles).
 void SetWalkerState(const WalkerState& state, FootstepInput* input);
 
-// The observation of `state` in `scenario`, given its already computed local map and the last
-// command's action (zero before the first step).
+// The observation of `state` in `scenario`, given its already computed local map, the last
+// command's action (zero before the first step), the progress memory at this step's start and
+// the walking steps taken.
 void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map,
-                     const SubgoalAction& previous_action, Observation* out);
+                     const SubgoalAction& previous_action, const ProgressMemory& progress, int steps,
+                     Observation* out);
 
 struct PathSample {
   double time = 0.0;
@@ -231,6 +245,7 @@ class NavigationEnv {
   StepResult last_;
   EpisodeResult result_;
   SubgoalAction previous_action_;
+  ProgressMemory progress_;
   double previous_turn_rate_ = 0.0;
   double discount_power_ = 1.0;  // gamma^t of the next reward
   bool first_step_ = true;

@@ -222,14 +222,17 @@ Status ReadReplayBuffer(torch::serialize::InputArchive& archive, const std::stri
   archive.read("buffer_action", action);
   archive.read("buffer_reward", reward_t);
   const int64_t n = scenario.numel();
-  if (terminal.numel() != n || scalars.numel() != n * kScalarCount || next.numel() != n * kScalarCount ||
+  // Checkpoints written before observation version 3 hold 14 scalars per row; they resume with the
+  // version-3 columns zero, which the version-2 networks of those runs never read.
+  const int64_t width = n > 0 && scalars.numel() == n * kScalarCountV2 ? kScalarCountV2 : kScalarCount;
+  if (terminal.numel() != n || scalars.numel() != n * width || next.numel() != n * width ||
       action.numel() != 2 * n || reward_t.numel() != n || added < n) {
     return Status::Error(name + ": corrupt replay buffer (inconsistent lengths)");
   }
   scenario = Column(scenario, torch::kInt32, n, "buffer_scenario");
   terminal = Column(terminal, torch::kUInt8, n, "buffer_terminal");
-  scalars = Column(scalars, torch::kFloat64, n * kScalarCount, "buffer_scalars");
-  next = Column(next, torch::kFloat64, n * kScalarCount, "buffer_next_scalars");
+  scalars = Column(scalars, torch::kFloat64, n * width, "buffer_scalars");
+  next = Column(next, torch::kFloat64, n * width, "buffer_next_scalars");
   action = Column(action, torch::kFloat32, 2 * n, "buffer_action");
   reward_t = Column(reward_t, torch::kFloat32, n, "buffer_reward");
   if (n > 0 && (scenario.min().item<int32_t>() < 0 || scenario.max().item<int32_t>() >= scenarios))
@@ -242,8 +245,8 @@ Status ReadReplayBuffer(torch::serialize::InputArchive& archive, const std::stri
     auto& e = entries[i];
     e.scenario = scenario.data_ptr<int32_t>()[i];
     e.terminal = terminal.data_ptr<uint8_t>()[i];
-    std::copy_n(scalars.data_ptr<double>() + i * kScalarCount, kScalarCount, e.scalars.begin());
-    std::copy_n(next.data_ptr<double>() + i * kScalarCount, kScalarCount, e.next_scalars.begin());
+    std::copy_n(scalars.data_ptr<double>() + i * width, width, e.scalars.begin());
+    std::copy_n(next.data_ptr<double>() + i * width, width, e.next_scalars.begin());
     e.action = {action.data_ptr<float>()[2 * i], action.data_ptr<float>()[2 * i + 1]};
     e.reward = reward_t.data_ptr<float>()[i];
   }
