@@ -11,7 +11,7 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(carrot_python MODULE NO_EXTRAS module.cc envs.cc)
 set_target_properties(carrot_python PROPERTIES OUTPUT_NAME _carrot
                                                LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/carrot)
-target_link_libraries(carrot_python PRIVATE carrot_eval carrot_learn carrot_planners)
+target_link_libraries(carrot_python PRIVATE carrot_stack carrot_eval carrot_learn)
 target_compile_options(carrot_python PRIVATE -Wno-unused-parameter)
 
 foreach(source __init__.py spaces.py)

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "carrot/planners/registry.h"
+#include "carrot/stack/registry.h"
 #include "carrot/sim/env_batch.h"
 #include "carrot/world/generator.h"
 

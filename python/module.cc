@@ -124,9 +124,10 @@ std::string Run(const std::string& planner, const py::object& suite, int trials,
   request.trials = trials;
   request.seed = seed;
   request.threads = threads;
-  request.stack = config.stack;
-  request.stack.stochastic = stochastic;
-  if (planner == "policy") request.stack.policy_path = PolicyPath(policy);
+  StackOptions stack = config.stack;
+  stack.stochastic = stochastic;
+  if (planner == "policy") stack.policy_path = PolicyPath(policy);
+  request.make_stack = MakeStackFactory(stack);
   request.episode = config.episode;
   if (trials < 1) throw py::value_error("trials must be at least 1");
   StatusOr<std::vector<EpisodeResult>> results = Status::Ok();

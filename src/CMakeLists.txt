@@ -102,10 +102,9 @@ target_link_libraries(carrot_body PUBLIC carrot_sim carrot_mpc carrot_walker_con
 # OMPL stays behind the expert: only rrt_expert.cc sees its headers.
 add_library(carrot_planners STATIC
   carrot/planners/goal_direct.cc
-  carrot/planners/rrt_expert.cc
-  carrot/planners/registry.cc)
+  carrot/planners/rrt_expert.cc)
 target_include_directories(carrot_planners PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(carrot_planners PUBLIC carrot_sim carrot_body PRIVATE carrot_learn ${OMPL_LIBRARIES})
+target_link_libraries(carrot_planners PUBLIC carrot_sim PRIVATE ${OMPL_LIBRARIES})
 
 add_library(carrot_data STATIC
   carrot/data/collect.cc)
@@ -138,9 +137,15 @@ add_library(carrot_eval STATIC
   carrot/eval/viewer_page.cc)
 target_link_libraries(carrot_eval PUBLIC carrot_planners carrot_metrics PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
+# The composition root (stack/registry.h): maps planner, controller and walker names to classes,
+# so it links everything it builds from; only the CLI and the Python bindings sit above it.
+add_library(carrot_stack STATIC
+  carrot/stack/registry.cc)
+target_link_libraries(carrot_stack PUBLIC carrot_planners carrot_body carrot_sim PRIVATE carrot_learn)
+
 add_library(carrot_bench_lib STATIC
   carrot/eval/benchmarks.cc)
-target_link_libraries(carrot_bench_lib PUBLIC carrot_eval PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(carrot_bench_lib PUBLIC carrot_eval carrot_learn PRIVATE nlohmann_json::nlohmann_json)
 
 # The plotting script is compiled into the binary so `carrot evaluate` works from any folder.
 set(CARROT_PLOT_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/carrot_plot.py)
@@ -160,4 +165,4 @@ add_executable(carrot
   carrot/cli/gait_command.cc
   carrot/cli/export_command.cc
   carrot/cli/view_command.cc)
-target_link_libraries(carrot PRIVATE carrot_bench_lib carrot_eval carrot_data carrot_train CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+target_link_libraries(carrot PRIVATE carrot_stack carrot_bench_lib carrot_eval carrot_data carrot_train CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

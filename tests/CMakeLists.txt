@@ -3,7 +3,7 @@ include(GoogleTest)
 
 function(carrot_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE carrot_bench_lib carrot_eval carrot_data carrot_train GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE carrot_stack carrot_bench_lib carrot_eval carrot_data carrot_train GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -53,7 +53,7 @@ void AddCollectCommand(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   command->add_flag("--json", o->json, "print the collection statistics as JSON on stdout");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
-  AddRrtOptions(*command, &o->collect.stack.rrt);
+  AddRrtOptions(*command, &o->collect.rrt);
   command->callback([o]() {
     auto suite = LoadSuite(o->suite);
     if (!suite.ok()) Fail(suite.status().message());

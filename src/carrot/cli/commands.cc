@@ -18,7 +18,7 @@
 #include "carrot/eval/run_json.h"
 #include "carrot/eval/runner.h"
 #include "carrot/learn/policy.h"
-#include "carrot/planners/registry.h"
+#include "carrot/stack/registry.h"
 #include "carrot/sim/episode.h"
 #include "carrot/sim/trajectory_io.h"
 #include "carrot/world/generator.h"
@@ -55,9 +55,9 @@ std::string SummaryTable(const Summary& s, bool full_body) {
 }
 
 // Replays trial 0 of `scenario` on one MuJoCo walker that renders as it goes.
-void RenderFirstEpisode(const Scenario& scenario, const RunRequest& request, const std::string& folder, double period,
-                        bool progress) {
-  auto made = MakeStack(request.planner, "mujoco", request.stack);
+void RenderFirstEpisode(const Scenario& scenario, const RunRequest& request, const StackOptions& options,
+                        const std::string& folder, double period, bool progress) {
+  auto made = MakeStack(request.planner, "mujoco", options);
   if (!made.ok()) Fail(made.status().message());
   WalkingStack& stack = made.value();
   auto& walker = static_cast<MujocoWalker&>(*stack.walker);  // MakeWalker("mujoco") builds a MujocoWalker
@@ -203,19 +203,21 @@ void AddRunCommand(CLI::App& app) {
     request.trials = o->trials;
     request.seed = o->seed;
     request.threads = o->threads;
-    request.stack.policy_path =
+    StackOptions stack;
+    stack.policy_path =
         o->policy.empty() && o->planner == "policy" ? FindDataPath(learn::kDefaultPolicyPath).string() : o->policy;
-    request.stack.stochastic = o->stochastic;
+    stack.stochastic = o->stochastic;
     learn::SetTorchThreads(1);  // one inference thread per episode worker
-    request.stack.rrt = o->rrt;
-    request.stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
+    stack.rrt = o->rrt;
+    stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
     RequireMujocoForWalkerOptions("run", o->walker, o->walker_options);
-    request.stack.mujoco = ResolveWalkerParams(o->walker_options);
+    stack.mujoco = ResolveWalkerParams(o->walker_options);
     if ((o->torso_mass_scale != 1.0 || o->floor_friction > 0.0) && o->walker != "mujoco")
       Fail("run: --torso-mass-scale and --floor-friction need --walker mujoco");
-    request.stack.lmpc.velocity_margin = o->velocity_margin;
-    request.stack.mujoco.torso_mass_scale = o->torso_mass_scale;
-    request.stack.mujoco.floor_friction = o->floor_friction;
+    stack.lmpc.velocity_margin = o->velocity_margin;
+    stack.mujoco.torso_mass_scale = o->torso_mass_scale;
+    stack.mujoco.floor_friction = o->floor_friction;
+    request.make_stack = MakeStackFactory(stack);
     request.episode.max_steps = o->max_steps;
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.episode.perception = o->perception;
@@ -245,7 +247,7 @@ void AddRunCommand(CLI::App& app) {
       if (!written.ok()) Fail(written.message());
       if (progress) std::fprintf(stderr, "carrot: wrote the trajectories and summary.json to %s\n", o->out.c_str());
     }
-    if (!o->frames.empty()) RenderFirstEpisode(scenarios.value().front(), request, o->frames, o->frame_period, progress);
+    if (!o->frames.empty()) RenderFirstEpisode(scenarios.value().front(), request, stack, o->frames, o->frame_period, progress);
     if (o->json) {
       std::cout << json << std::endl;
     } else {

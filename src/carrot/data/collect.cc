@@ -5,6 +5,8 @@
 #include <ctime>
 
 #include "carrot/core/version.h"
+#include "carrot/sim/lip_walker.h"
+#include "carrot/sim/navigation_env.h"
 #include "carrot/world/generator.h"
 
 namespace carrot {
@@ -29,12 +31,16 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
                                             CollectStats* stats, const CollectProgress& progress) {
   if (suite.empty()) return Status::Error("collect: the suite has no scenarios");
   if (options.transitions < 1) return Status::Error("collect: --transitions must be at least 1");
-  auto made = MakeStack("rrt-lmpc", "lip", options.stack);
-  if (!made.ok()) return made.status();
-  WalkingStack& stack = made.value();
-  const SubgoalParams subgoal = SubgoalParamsFor(options.stack);
-  NavigationEnv env(*stack.controller, *stack.walker, options.episode, options.reward, OccupancyGridParams{},
-                    subgoal);
+  SubgoalParams subgoal;
+  subgoal.horizon = options.lmpc.horizon;
+  subgoal.step_duration = options.lip.step_duration;
+  RrtParams rrt = options.rrt;
+  rrt.subgoal = subgoal;
+  if (Status valid = ValidateRrtParams(rrt); !valid.ok()) return valid;
+  RrtExpertPlanner expert(rrt);
+  Lmpc lmpc(options.lmpc, options.lip);
+  LipWalker walker(options.lip, DisturbanceParams{});
+  NavigationEnv env(lmpc, walker, options.episode, options.reward, OccupancyGridParams{}, subgoal);
 
   DemoDataset dataset;
   for (const auto& scenario : suite) dataset.scenario_names.push_back(scenario.name);
@@ -49,11 +55,11 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
     const int index = episode % static_cast<int>(suite.size());
     const uint64_t seed = MixSeed(options.seed, static_cast<uint64_t>(episode));
     before = env.Reset(suite[index], seed);
-    stack.planner->Reset(env.scenario(), seed);
+    expert.Reset(env.scenario(), seed);
     ++stats->episodes;
     int step = 0;
     while (!env.done() && dataset.size() < options.transitions) {
-      const SubgoalCommand command = stack.planner->Plan(env.planner_observation());
+      const SubgoalCommand command = expert.Plan(env.planner_observation());
       const StepResult& result = env.Step(command);
       const bool cut = !env.done() && dataset.size() + 1 == options.transitions;
       dataset.Add(before, command.action, result.reward.total, env.observation(), result.terminated,
@@ -74,7 +80,6 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   }
   stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const RrtParams& rrt = options.stack.rrt;
   auto& a = dataset.attributes;
   a["carrot_version"] = kVersion;
   a["created_utc"] = UtcNow();

@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "carrot/data/demonstrations.h"
-#include "carrot/planners/registry.h"
+#include "carrot/lip/lip_model.h"
+#include "carrot/mpc/lmpc.h"
+#include "carrot/planners/rrt_expert.h"
 
 namespace carrot {
 
@@ -13,7 +15,9 @@ struct CollectOptions {
   int transitions = 10000;    // exactly this many; the episode in progress at the end is cut
   uint64_t seed = 1;          // episode e runs scenario e mod |suite| with seed MixSeed(seed, e)
   std::string suite_name = "train";
-  StackOptions stack;         // expert (stack.rrt), LMPC and walker settings
+  RrtParams rrt;              // the expert (its subgoal settings follow lmpc and lip)
+  LmpcParams lmpc;
+  LipParams lip;              // the LIP walker's model (no disturbances)
   EpisodeParams episode;
   RewardParams reward;
 };

@@ -12,7 +12,7 @@
 
 #include "carrot/core/version.h"
 #include "carrot/eval/run_json.h"
-#include "carrot/planners/registry.h"
+#include "carrot/planners/planner_names.h"
 
 namespace carrot {
 namespace {

@@ -11,8 +11,9 @@ namespace carrot {
 
 StatusOr<std::vector<EpisodeResult>> RunSuite(const std::vector<Scenario>& scenarios, const RunRequest& request,
                                               const ProgressCallback& progress) {
+  if (!request.make_stack) return Status::Error("RunSuite: the request has no stack factory");
   // Build once up front so a bad name or file fails before any thread starts.
-  if (auto stack = MakeStack(request.planner, request.walker, request.stack); !stack.ok()) return stack.status();
+  if (auto stack = request.make_stack(request.planner, request.walker); !stack.ok()) return stack.status();
   const int total = static_cast<int>(scenarios.size()) * request.trials;
   std::vector<EpisodeResult> results(total);
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -23,7 +24,7 @@ StatusOr<std::vector<EpisodeResult>> RunSuite(const std::vector<Scenario>& scena
   std::string error;
 
   auto worker = [&]() {
-    auto made = MakeStack(request.planner, request.walker, request.stack);
+    auto made = request.make_stack(request.planner, request.walker);
     if (!made.ok()) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       error = made.status().message();

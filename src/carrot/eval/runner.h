@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "carrot/planners/registry.h"
 #include "carrot/sim/episode.h"
+#include "carrot/sim/walking_stack.h"
 
 namespace carrot {
 
@@ -16,7 +16,7 @@ struct RunRequest {
   uint64_t seed = 1;       // trial t of scenario i runs with MixSeed(seed, t * 100000 + i)
   int threads = 0;         // 0: one per hardware thread
   int trace_trials = 0;    // keep the full trajectory (EpisodeResult::trace) of trials below this
-  StackOptions stack;
+  StackFactory make_stack;  // builds one stack per worker thread (stack/registry.h: MakeStackFactory)
   EpisodeParams episode;
   RewardParams reward;
 };

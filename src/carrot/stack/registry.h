@@ -1,5 +1,8 @@
 #pragma once
-// The one place that maps CLI names to classes (STYLE 1).
+// The composition root: the one place that maps CLI names to classes (STYLE 1). It builds
+// planners (including the learned policy), footstep controllers and walkers (including the
+// MuJoCo one), so it sits above every module it builds from and below only the CLI and the
+// Python bindings. Modules below it that run episodes take a StackFactory (sim/walking_stack.h).
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,9 +11,11 @@
 #include "carrot/core/status.h"
 #include "carrot/mpc/lmpc.h"
 #include "carrot/mpc/nmpc.h"
+#include "carrot/planners/planner_names.h"
 #include "carrot/planners/rrt_expert.h"
 #include "carrot/planners/subgoal_planner.h"
 #include "carrot/sim/lip_walker.h"
+#include "carrot/sim/walking_stack.h"
 
 namespace carrot {
 
@@ -28,21 +33,16 @@ struct StackOptions {
 // The subgoal-following settings that match the stack's LMPC horizon and step duration.
 SubgoalParams SubgoalParamsFor(const StackOptions& options);
 
-std::vector<std::string> PlannerNames();
-std::vector<std::string> WalkerNames();
+std::vector<std::string> WalkerNames();  // PlannerNames() is in planners/planner_names.h
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options);
 // The footstep controller a planner runs on (the LMPC for every planner so far).
 StatusOr<std::unique_ptr<FootstepController>> MakeController(const std::string& planner, const StackOptions& options);
 StatusOr<std::unique_ptr<Walker>> MakeWalker(const std::string& name, const StackOptions& options);
 
-// One episode's walking stack: the subgoal planner, its footstep controller and the walker.
-struct WalkingStack {
-  std::unique_ptr<SubgoalPlanner> planner;
-  std::unique_ptr<FootstepController> controller;
-  std::unique_ptr<Walker> walker;
-};
 // The three above at once; the first that cannot be built gives the error.
 StatusOr<WalkingStack> MakeStack(const std::string& planner, const std::string& walker, const StackOptions& options);
+// MakeStack with these options (copied), for the episode runners.
+StackFactory MakeStackFactory(const StackOptions& options);
 
 }  // namespace carrot

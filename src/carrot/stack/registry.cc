@@ -1,4 +1,4 @@
-#include "carrot/planners/registry.h"
+#include "carrot/stack/registry.h"
 
 #include "carrot/learn/policy.h"
 #include "carrot/mpc/nmpc.h"
@@ -22,7 +22,6 @@ SubgoalParams SubgoalParamsFor(const StackOptions& options) {
   return subgoal;
 }
 
-std::vector<std::string> PlannerNames() { return {"lmpc", "rrt-lmpc", "nmpc", "policy"}; }
 std::vector<std::string> WalkerNames() { return {"lip", "mujoco"}; }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePlanner(const std::string& name, const StackOptions& options) {
@@ -75,6 +74,10 @@ StatusOr<WalkingStack> MakeStack(const std::string& planner, const std::string& 
   if (!made_walker.ok()) return made_walker.status();
   stack.walker = std::move(made_walker).value();
   return stack;
+}
+
+StackFactory MakeStackFactory(const StackOptions& options) {
+  return [options](const std::string& planner, const std::string& walker) { return MakeStack(planner, walker, options); };
 }
 
 }  // namespace carrot
