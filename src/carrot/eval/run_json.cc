@@ -39,9 +39,9 @@ std::string Text(const nlohmann::json& item, const char* key) {
 
 // The five shaping terms, and R_F when `with_terminal`.
 nlohmann::json TermsJson(const RewardTerms& t, bool with_terminal) {
-  nlohmann::json json{{"goal", t.goal}, {"heading", t.heading}, {"action", t.action}, {"velocity", t.velocity},
-                      {"obstacle", t.obstacle}};
-  if (with_terminal) json["terminal"] = t.terminal;
+  nlohmann::json json = nlohmann::json::object();
+  for (int i = 0; i < kShapingTerms + (with_terminal ? 1 : 0); ++i)
+    json[kRewardTermFields[i].name] = t.*kRewardTermFields[i].value;
   return json;
 }
 
@@ -49,12 +49,7 @@ nlohmann::json TermsJson(const RewardTerms& t, bool with_terminal) {
 RewardTerms TermsFromJson(const nlohmann::json& json) {
   if (!json.is_object()) throw BadField{"reward_terms", "must be an object"};
   RewardTerms t;
-  t.goal = Real(json, "goal", false);
-  t.heading = Real(json, "heading", false);
-  t.action = Real(json, "action", false);
-  t.velocity = Real(json, "velocity", false);
-  t.obstacle = Real(json, "obstacle", false);
-  t.terminal = Real(json, "terminal", false);
+  for (int i = 0; i <= kShapingTerms; ++i) t.*kRewardTermFields[i].value = Real(json, kRewardTermFields[i].name, false);
   return t;
 }
 

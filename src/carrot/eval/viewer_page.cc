@@ -92,8 +92,7 @@ Json EpisodeJson(const Json& trace, const std::string& method) {
     s[std::string(key) + "_x"] = Json::array();
     s[std::string(key) + "_y"] = Json::array();
   }
-  static const char* kTerms[] = {"goal", "heading", "action", "velocity", "obstacle", "terminal", "total"};
-  for (const char* term : kTerms) s[std::string("r_") + term] = Json::array();
+  for (const RewardTermField& term : kRewardTermFields) s[std::string("r_") + term.name] = Json::array();
   for (const auto& step : steps) {
     s["t"].push_back(Round(step.at("t").get<double>(), 1e-3));
     s["heading"].push_back(Round(step.at("heading").get<double>(), 1e-3));
@@ -103,8 +102,8 @@ Json EpisodeJson(const Json& trace, const std::string& method) {
     s["turn_rate"].push_back(Round(step.at("turn_rate").get<double>(), 1e-3));
     s["clearance"].push_back(Round(Distance(step.at("clearance_m")), 1e-3));
     s["d_o"].push_back(Round(step.at("d_o").get<double>(), 1e-3));
-    for (const char* term : kTerms)
-      s[std::string("r_") + term].push_back(Round(step.at("reward").at(term).get<double>(), 1e-4));
+    for (const RewardTermField& term : kRewardTermFields)
+      s[std::string("r_") + term.name].push_back(Round(step.at("reward").at(term.name).get<double>(), 1e-4));
     s["grid"].push_back(step.value("grid", ""));  // trajectory format 1 has no grids
   }
   for (const char* key : {"com", "stance_foot", "target", "footstep"})

@@ -63,13 +63,7 @@ double TerminalReward(Outcome outcome, int steps, const RewardParams& params) {
 }
 
 void AddTerms(const RewardTerms& terms, RewardTerms* sum) {
-  sum->goal += terms.goal;
-  sum->heading += terms.heading;
-  sum->action += terms.action;
-  sum->velocity += terms.velocity;
-  sum->obstacle += terms.obstacle;
-  sum->terminal += terms.terminal;
-  sum->total += terms.total;
+  for (const RewardTermField& field : kRewardTermFields) (*sum).*field.value += terms.*field.value;
 }
 
 RewardTerms ComputeReward(const RewardInput& input, const std::vector<Obstacle>& obstacles,

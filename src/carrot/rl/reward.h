@@ -4,6 +4,7 @@
 // every sub-reward normalised to [0, 1]. The paper leaves the normalisations open; ours are
 // written next to each function and in docs/reward.md.
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "carrot/core/angles.h"
@@ -84,6 +85,21 @@ struct RewardTerms {
   double terminal = 0.0;
   double total = 0.0;
 };
+
+// The terms by the names the trajectory and run files and the viewer use: first the five
+// shaping terms (r_g, r_theta, r_a, r_v, r_o), then R_F and the total.
+struct RewardTermField {
+  const char* name;
+  double RewardTerms::*value;
+};
+inline constexpr int kShapingTerms = 5;
+inline constexpr std::array<RewardTermField, 7> kRewardTermFields = {{{"goal", &RewardTerms::goal},
+                                                                      {"heading", &RewardTerms::heading},
+                                                                      {"action", &RewardTerms::action},
+                                                                      {"velocity", &RewardTerms::velocity},
+                                                                      {"obstacle", &RewardTerms::obstacle},
+                                                                      {"terminal", &RewardTerms::terminal},
+                                                                      {"total", &RewardTerms::total}}};
 
 // sum += terms, term by term (total included).
 void AddTerms(const RewardTerms& terms, RewardTerms* sum);

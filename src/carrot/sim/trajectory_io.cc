@@ -76,10 +76,8 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
     step["clearance_m"] = s.clearance;
     step["d_o"] = s.nearest_obstacle_distance;
     step["grid"] = EncodeBase64(PackBits(s.grid.cells().data(), s.grid.cells().size()));
-    step["reward"] = {{"goal", s.reward.goal},         {"heading", s.reward.heading},
-                      {"action", s.reward.action},     {"velocity", s.reward.velocity},
-                      {"obstacle", s.reward.obstacle}, {"terminal", s.reward.terminal},
-                      {"total", s.reward.total}};
+    nlohmann::json& reward = step["reward"];
+    for (const RewardTermField& field : kRewardTermFields) reward[field.name] = s.reward.*field.value;
     steps.push_back(step);
   }
   auto& solves = json["solves"];
