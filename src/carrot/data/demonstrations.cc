@@ -111,7 +111,7 @@ Status AddProgressMemory(DemoDataset* dataset) {
       dataset->episode.size() != static_cast<std::size_t>(n)) {
     return Status::Error("demonstration arrays have inconsistent lengths");
   }
-  auto widen = [&](const std::vector<float>& narrow, int row, const ProgressMemory& memory, int steps, float* out) {
+  auto widen = [&](const std::vector<float>& narrow, int row, const ProgressMemory& memory, int64_t steps, float* out) {
     std::copy_n(narrow.begin() + static_cast<std::ptrdiff_t>(row) * kScalarCountV2, kScalarCountV2, out);
     out[kStallSteps] = static_cast<float>(memory.steps_since_progress);
     out[kGoalRetreat] = static_cast<float>(out[kGoalDistance] - memory.best_goal_distance);
@@ -121,10 +121,10 @@ Status AddProgressMemory(DemoDataset* dataset) {
   ProgressMemory memory;
   for (int i = 0; i < n; ++i) {
     const float goal = dataset->scalars[static_cast<std::size_t>(i) * kScalarCountV2 + kGoalDistance];
-    const int step = dataset->step[i];
+    const int64_t step = dataset->step[i];  // 64 bits: step + 1 of any stored value
     if (step == 0) {
       memory.Reset(goal);
-    } else if (i > 0 && dataset->episode[i] == dataset->episode[i - 1] && step == dataset->step[i - 1] + 1) {
+    } else if (i > 0 && dataset->episode[i] == dataset->episode[i - 1] && step == int64_t{dataset->step[i - 1]} + 1) {
       memory.Update(goal);
     } else {
       return Status::Error("row " + std::to_string(i) +
