@@ -49,12 +49,19 @@ if(CARROT_BUILD_PYTHON)
   add_test(NAME Python.example_evaluate_policy
            COMMAND ${CARROT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/evaluate_policy.py --suite unseen
                    --out ${CMAKE_CURRENT_BINARY_DIR}/example_episode.png)
+  add_test(NAME Python.example_ablate_inputs
+           COMMAND ${CARROT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/ablate_inputs.py --suite unseen
+                   --hold omega,d_c_prev,phi_c_prev)
   add_test(NAME Python.bench_env_steps
            COMMAND ${CARROT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_env_bench.py --steps 200 --vector-steps 20)
-  set_tests_properties(Python.example_train_ppo Python.example_evaluate_policy Python.bench_env_steps PROPERTIES
+  set_tests_properties(Python.example_train_ppo Python.example_evaluate_policy Python.example_ablate_inputs
+                       Python.bench_env_steps PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
   set_tests_properties(Python.example_train_ppo PROPERTIES PASS_REGULAR_EXPRESSION "done: 2048 env steps")
   set_tests_properties(Python.example_evaluate_policy PROPERTIES PASS_REGULAR_EXPRESSION "successes.*wrote")
+  # The committed policy solves 24 of the 25 unseen scenarios (as in the README's table), then the ablated run.
+  set_tests_properties(Python.example_ablate_inputs PROPERTIES PASS_REGULAR_EXPRESSION
+                       "unseen, as observed: 24/25 successes.*failed: unseen-18\n.*holding omega,d_c_prev,phi_c_prev at 0: [0-9]+/25")
   set_tests_properties(Python.bench_env_steps PROPERTIES PASS_REGULAR_EXPRESSION "VectorEnv\\(8\\) C\\+\\+")
 endif()
 
