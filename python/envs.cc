@@ -24,12 +24,7 @@ void CopyObservation(const Observation& observation, uint8_t* grid, double* scal
 
 py::dict Terms(const RewardTerms& terms) {
   py::dict d;
-  d["goal"] = terms.goal;
-  d["heading"] = terms.heading;
-  d["action"] = terms.action;
-  d["velocity"] = terms.velocity;
-  d["obstacle"] = terms.obstacle;
-  d["terminal"] = terms.terminal;
+  for (int i = 0; i <= kShapingTerms; ++i) d[kRewardTermFields[i].name] = terms.*kRewardTermFields[i].value;  // not the total
   return d;
 }
 

@@ -135,7 +135,7 @@ add_library(carrot_eval STATIC
   carrot/eval/evaluation.cc
   carrot/eval/robustness.cc
   carrot/eval/viewer_page.cc)
-target_link_libraries(carrot_eval PUBLIC carrot_planners carrot_metrics PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(carrot_eval PUBLIC carrot_sim carrot_metrics PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # The composition root (stack/registry.h): maps planner, controller and walker names to classes,
 # so it links everything it builds from; only the CLI and the Python bindings sit above it.
@@ -145,7 +145,7 @@ target_link_libraries(carrot_stack PUBLIC carrot_planners carrot_body carrot_sim
 
 add_library(carrot_bench_lib STATIC
   carrot/eval/benchmarks.cc)
-target_link_libraries(carrot_bench_lib PUBLIC carrot_eval carrot_learn PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(carrot_bench_lib PUBLIC carrot_eval carrot_planners carrot_learn PRIVATE nlohmann_json::nlohmann_json)
 
 # The plotting script is compiled into the binary so `carrot evaluate` works from any folder.
 set(CARROT_PLOT_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/carrot_plot.py)

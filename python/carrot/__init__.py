@@ -35,7 +35,8 @@ Command = _carrot.Command
 _SCALAR_BOUNDS = {
     "theta": (-math.pi, math.pi), "i_l": (-1.0, 1.0), "d_g": (0.0, math.inf),
     "dtheta_g": (-math.pi, math.pi), "d_o": (0.0, 4.5), "d_c_prev": (0.0, MAX_DISTANCE),
-    "phi_c_prev": (-MAX_DIRECTION, MAX_DIRECTION),
+    "phi_c_prev": (-MAX_DIRECTION, MAX_DIRECTION), "stall_steps": (0.0, 50.0), "d_g_retreat": (-0.05, math.inf),
+    "steps": (0.0, math.inf),
 }
 
 

@@ -59,6 +59,10 @@ void ExpectProgressMemoryOfEachEpisode(const DemoDataset& d) {
     EXPECT_EQ(s[kStallSteps], static_cast<float>(memory.steps_since_progress)) << i;
     EXPECT_NEAR(s[kGoalRetreat], s[kGoalDistance] - memory.best_goal_distance, 1e-5) << i;
     EXPECT_GE(s[kGoalRetreat], -ProgressMemory::kProgressStep - 1e-5) << i;
+    ProgressMemory after = memory;  // s' of the row: one more step start (the end of an episode too)
+    after.Update(next[kGoalDistance]);
+    EXPECT_EQ(next[kStallSteps], static_cast<float>(after.steps_since_progress)) << i;
+    EXPECT_NEAR(next[kGoalRetreat], next[kGoalDistance] - after.best_goal_distance, 1e-5) << i;
   }
 }
 
@@ -97,6 +101,19 @@ TEST(Demonstrations, VersionTwoFilesGainTheProgressMemory) {
   ASSERT_EQ(d.size(), 3);
   ASSERT_EQ(d.scalars.size(), 3u * kScalarCount);
   ExpectProgressMemoryOfEachEpisode(d);
+  // By hand from the file's goal distances at the step starts, 6.7685, 6.7685, 6.6266, 6.3428 m:
+  // the first step stays in place (one stall step), then each step gains more than 5 cm.
+  const float stall[] = {0, 1, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    const float* s = d.scalars.data() + static_cast<std::size_t>(i) * kScalarCount;
+    const float* next = d.next_scalars.data() + static_cast<std::size_t>(i) * kScalarCount;
+    EXPECT_EQ(s[kStallSteps], stall[i]) << i;
+    EXPECT_EQ(next[kStallSteps], stall[i + 1]) << i;
+    EXPECT_EQ(s[kGoalRetreat], 0.0f) << i;
+    EXPECT_EQ(next[kGoalRetreat], 0.0f) << i;
+    EXPECT_EQ(s[kElapsedSteps], static_cast<float>(i)) << i;
+    EXPECT_EQ(next[kElapsedSteps], static_cast<float>(i + 1)) << i;
+  }
 }
 
 TEST(Demonstrations, WriteThenReadIsIdentical) {

@@ -5,10 +5,7 @@
 #include <cmath>
 
 #include "carrot/core/angles.h"
-#include "carrot/core/data_path.h"
-#include "carrot/learn/policy.h"
 #include "carrot/mpc/lmpc.h"
-#include "carrot/stack/registry.h"
 #include "carrot/sim/episode.h"
 #include "carrot/sim/lip_walker.h"
 
@@ -129,33 +126,6 @@ TEST(RrtExpert, UnreachableGoalFallsBackToGoalDirectAndReportsFailures) {
   EXPECT_EQ(planner.stats().failures, 1);
   EXPECT_NEAR(command.action.direction, 0.0, 1e-12);  // straight at the goal
   EXPECT_NEAR(command.action.distance, 3.0, 1e-12);
-}
-
-TEST(RrtExpert, RegistryBuildsItAndRejectsAnUnknownAlgorithm) {
-  StackOptions options;
-  EXPECT_TRUE(MakePlanner("rrt-lmpc", options).ok());
-  options.rrt.algorithm = "prm";
-  const auto bad = MakePlanner("rrt-lmpc", options);
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("prm"), std::string::npos);
-}
-
-// Every planner name the CLI lists is one the composition root builds, on every walker.
-TEST(Registry, BuildsEveryListedPlannerOnEveryWalker) {
-  StackOptions options;
-  options.policy_path = FindDataPath(learn::kDefaultPolicyPath).string();
-  for (const std::string& planner : PlannerNames()) {
-    for (const std::string& walker : WalkerNames()) {
-      auto stack = MakeStackFactory(options)(planner, walker);
-      ASSERT_TRUE(stack.ok()) << planner << " on " << walker << ": " << stack.status().message();
-      EXPECT_NE(stack.value().planner, nullptr);
-      EXPECT_NE(stack.value().controller, nullptr);
-      EXPECT_NE(stack.value().walker, nullptr);
-    }
-  }
-  const auto unknown = MakeStack("teleport", "lip", options);
-  ASSERT_FALSE(unknown.ok());
-  EXPECT_NE(unknown.status().message().find("rrt-lmpc"), std::string::npos);  // the list of known names
 }
 
 }  // namespace

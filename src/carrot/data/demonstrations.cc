@@ -104,6 +104,8 @@ bool LooksLikeHdf5(const std::filesystem::path& path) {
 // Widens a version-2 dataset's scalar rows (14) to version 3 (17): the progress memory and the
 // steps walked, recomputed from each episode's goal distances in step order by the env's own
 // ProgressMemory (on the stored float32 values). Rows of one episode must be consecutive.
+constexpr float kMaxGoalDistance = 1e6f;  // m: keeps every difference of two within float range
+
 Status AddProgressMemory(DemoDataset* dataset) {
   const int n = dataset->size();
   if (dataset->scalars.size() != static_cast<std::size_t>(n) * kScalarCountV2 ||
@@ -121,6 +123,11 @@ Status AddProgressMemory(DemoDataset* dataset) {
   ProgressMemory memory;
   for (int i = 0; i < n; ++i) {
     const float goal = dataset->scalars[static_cast<std::size_t>(i) * kScalarCountV2 + kGoalDistance];
+    const float next_goal = dataset->next_scalars[static_cast<std::size_t>(i) * kScalarCountV2 + kGoalDistance];
+    for (float distance : {goal, next_goal}) {
+      if (!(distance >= 0.0f && distance <= kMaxGoalDistance))
+        return Status::Error("row " + std::to_string(i) + ": d_g is not a distance (" + std::to_string(distance) + ")");
+    }
     const int64_t step = dataset->step[i];  // 64 bits: step + 1 of any stored value
     if (step == 0) {
       memory.Reset(goal);
@@ -133,7 +140,7 @@ Status AddProgressMemory(DemoDataset* dataset) {
     }
     widen(dataset->scalars, i, memory, step, scalars.data() + static_cast<std::size_t>(i) * kScalarCount);
     ProgressMemory after = memory;
-    after.Update(dataset->next_scalars[static_cast<std::size_t>(i) * kScalarCountV2 + kGoalDistance]);
+    after.Update(next_goal);
     widen(dataset->next_scalars, i, after, step + 1, next.data() + static_cast<std::size_t>(i) * kScalarCount);
   }
   dataset->scalars = std::move(scalars);

@@ -10,7 +10,7 @@
 namespace carrot::learn {
 
 inline constexpr const char* kContractFormat = "carrot-policy-contract";
-inline constexpr int kContractFormatVersion = 1;
+inline constexpr int kContractFormatVersion = 2;  // 2: scalars [B, 17] (observation version 3); 1 took [B, 14]
 
 // Writes (atomically) a TorchScript module whose forward(grid, scalars) maps raw observations to
 // actions: grid [B, 64, 64] of 0/1 cells (any dtype), scalars [B, 17] raw SI values in the order

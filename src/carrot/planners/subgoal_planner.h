@@ -13,8 +13,8 @@
 namespace carrot {
 
 // What the robot remembers of its own progress towards the goal (observation version 3,
-// docs/mdp.md): the smallest goal distance it has had at a step start, and how many steps ago
-// the goal distance last fell at least `kProgressStep` below the smallest before. A robot knows
+// docs/mdp.md): a best goal distance, which falls only to a step-start goal distance at least
+// `kProgressStep` below it, and how many steps ago it last fell. A robot knows
 // both from its odometry. A memoryless policy that stands pressed against an obstacle sees the
 // same state at every step, so it commands the same blocked subgoal until the time-out; this
 // memory changes while it stands.

@@ -70,8 +70,8 @@ enum ScalarIndex : int {
   // Observation version 3 (docs/mdp.md): a memory of the robot's own progress (ProgressMemory in
   // planners/subgoal_planner.h) and the steps walked, so a policy stalled against an obstacle does
   // not see the same state at every step, and the time-out is a function of the state.
-  kStallSteps,          // steps since d_g last fell 5 cm below its smallest so far, capped at 50
-  kGoalRetreat,         // d_g minus its smallest value at a step start so far, m
+  kStallSteps,          // steps since the memory's best d_g last fell (by >= 5 cm), capped at 50
+  kGoalRetreat,         // d_g minus the memory's best d_g, m (>= -0.05)
   kElapsedSteps,        // walking steps taken in this episode
   kScalarCount
 };
