@@ -12,6 +12,7 @@ carrot_test(world_test world/geometry_test.cc world/scenario_io_test.cc world/ge
 carrot_test(perception_test perception/occupancy_grid_test.cc)
 carrot_test(lip_test lip/lip_model_test.cc)
 carrot_test(mpc_test mpc/lmpc_test.cc mpc/nmpc_test.cc)
+target_compile_definitions(mpc_test PRIVATE CARROT_MPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/mpc/data")
 carrot_test(rl_test rl/reward_test.cc)
 carrot_test(sim_test sim/episode_test.cc sim/navigation_env_test.cc)
 carrot_test(planners_test planners/rrt_expert_test.cc)

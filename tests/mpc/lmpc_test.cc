@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
 
 #include "carrot/core/angles.h"
 #include "carrot/eval/benchmarks.h"
@@ -89,22 +91,20 @@ TEST_F(RecordedInputs, EveryConstraintHoldsOnSolvedQps) {
 
 TEST_F(RecordedInputs, ObjectiveNoWorseThanPerturbedFeasiblePoints) {
   Lmpc lmpc;
-  QpProblem problem;
-  FootstepPlan scratch;
   DeterministicRng rng(3);
   int compared = 0;
   for (size_t i = 0; i < inputs_->size(); i += 37) {
     const FootstepPlan& plan = lmpc.Solve((*inputs_)[i]);
     if (plan.status != FootstepStatus::kOptimal) continue;
-    lmpc.BuildProblem((*inputs_)[i], &problem, &scratch);
-    Eigen::VectorXd z(lmpc.variables());
-    for (int k = 0; k < plan.horizon; ++k) z.segment<2>(2 * k) = plan.footsteps[k];
-    z(2 * plan.horizon) = plan.slack;
+    const QpProblem& problem = lmpc.last_problem();
+    const Eigen::VectorXd z = lmpc.last_solution();
+    ASSERT_EQ(z.size(), problem.variables());
+    for (int k = 0; k < plan.horizon; ++k) EXPECT_EQ(Eigen::Vector2d(z.segment<2>(2 * k)), plan.footsteps[k]);
     const double optimum = problem.Objective(z);
     for (int trial = 0; trial < 200; ++trial) {
       Eigen::VectorXd perturbed = z;
       for (int j = 0; j < z.size(); ++j) perturbed(j) += rng.Uniform(-0.02, 0.02);
-      perturbed(z.size() - 1) = std::max(0.0, perturbed(z.size() - 1));
+      for (int j = 2 * plan.horizon; j < z.size(); ++j) perturbed(j) = std::max(0.0, perturbed(j));
       if (problem.MaxViolation(perturbed) > 0.0) continue;
       ++compared;
       EXPECT_GE(problem.Objective(perturbed), optimum - 1e-7);
@@ -124,7 +124,7 @@ TEST_F(RecordedInputs, AnIterationLimitIsNotReportedAsSolved) {
   int not_converged = 0, solved = 0;
   for (size_t i = 0; i < inputs_->size(); i += 7) {
     builder.BuildProblem((*inputs_)[i], &problem, &scratch);
-    Eigen::VectorXd z = Eigen::VectorXd::Zero(builder.variables());
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(problem.variables());
     const QpResult r = limited->Solve(problem, false, &z);
     if (r.detail == "alglib terminationtype 5" || r.detail == "alglib terminationtype 7") {
       EXPECT_EQ(r.status, QpStatus::kNotConverged) << r.detail;
@@ -150,10 +150,11 @@ TEST_F(RecordedInputs, ActiveSetShortcutGivesTheAlglibAnswerAndUsuallyApplies) {
   FootstepPlan scratch;
   auto plain = MakeAlglibQpSolver();
   auto shortcut = MakeActiveSetShortcut(MakeAlglibQpSolver());
-  Eigen::VectorXd a = Eigen::VectorXd::Zero(builder.variables()), b = a;
+  Eigen::VectorXd a, b;
   int shortcuts = 0, solved = 0, not_converged = 0;
   for (const auto& input : *inputs_) {
     builder.BuildProblem(input, &problem, &scratch);
+    if (a.size() != problem.variables()) a = b = Eigen::VectorXd::Zero(problem.variables());
     const QpResult ra = plain->Solve(problem, true, &a);
     const QpResult rb = shortcut->Solve(problem, true, &b);
     // ALGLIB alone may stop at its iteration limit where the shortcut verifies the optimum.
@@ -177,17 +178,14 @@ TEST_F(RecordedInputs, ActiveSetShortcutGivesTheAlglibAnswerAndUsuallyApplies) {
 
 TEST_F(RecordedInputs, AgreesWithIpoptOnTheSameQp) {
   Lmpc lmpc;
-  QpProblem problem;
-  FootstepPlan scratch;
   auto ipopt = MakeIpoptQpSolver();
   int compared = 0;
   for (size_t i = 0; i < inputs_->size(); i += 53) {
     const FootstepPlan& plan = lmpc.Solve((*inputs_)[i]);
     if (plan.status != FootstepStatus::kOptimal) continue;
-    lmpc.BuildProblem((*inputs_)[i], &problem, &scratch);
-    Eigen::VectorXd z(lmpc.variables()), reference;
-    for (int k = 0; k < plan.horizon; ++k) z.segment<2>(2 * k) = plan.footsteps[k];
-    z(2 * plan.horizon) = plan.slack;
+    const QpProblem& problem = lmpc.last_problem();
+    const Eigen::VectorXd& z = lmpc.last_solution();
+    Eigen::VectorXd reference;
     ASSERT_EQ(ipopt->Solve(problem, false, &reference).status, QpStatus::kSolved);
     EXPECT_NEAR(problem.Objective(z), problem.Objective(reference), 1e-5 * std::max(1.0, std::abs(problem.Objective(reference))));
     EXPECT_NEAR((z.head(6) - reference.head(6)).norm(), 0.0, 5e-3);  // flat cost directions: mm
@@ -225,6 +223,198 @@ TEST(Lmpc, ObstacleTooCloseUsesSlackButKeepsKinematics) {
   ASSERT_EQ(plan.status, FootstepStatus::kObstacleRelaxed);
   EXPECT_GT(plan.slack, 1e-3);
   EXPECT_LE(KinematicViolation(input, plan, lmpc.params()), 1e-5);
+}
+
+// Largest violation of the CBF rows of obstacle `i` (of `input.obstacles`) by a plan, without slack.
+double ObstacleCbfViolation(const FootstepInput& input, const FootstepPlan& plan, const LmpcParams& p, size_t i) {
+  const BoundaryPoint b = (*input.obstacles)[i].HullQuery(input.com.position);
+  auto h = [&](const Eigen::Vector2d& q) { return b.normal.dot(q - b.closest) - p.robot_radius - p.cbf_margin; };
+  double worst = 0.0;
+  for (int k = 0; k < plan.horizon; ++k)
+    worst = std::max(worst, -(h(plan.predicted[k + 1].position) + (p.cbf_gamma - 1.0) * h(plan.predicted[k].position)));
+  return worst;
+}
+
+// The answer of the shared-slack QP for `input` (what the LMPC solves first) and the largest
+// violation it allows, without slack, of the CBF rows of an obstacle whose own slack in the
+// per-obstacle answer z is zero.
+double SharedSlackLoosening(const Lmpc& lmpc, const FootstepInput& input, const Eigen::VectorXd& z) {
+  QpProblem shared;
+  FootstepPlan plan;
+  lmpc.BuildProblem(input, &shared, &plan, 0.0, SlackLayout::kShared);
+  const int steps = plan.horizon;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(shared.variables());
+  y(2 * steps) = 1.0;  // feasible start: every CBF row holds with a slack of 1 m
+  EXPECT_EQ(MakeAlglibQpSolver()->Solve(shared, true, &y).status, QpStatus::kSolved);
+  double worst = 0.0;
+  for (int i = 0; i < plan.obstacle_constraints; ++i) {
+    if (z(2 * steps + i) > lmpc.params().slack_tolerance) continue;
+    for (int k = 0; k < steps; ++k) {
+      const int r = 4 * steps + i * steps + k;
+      worst = std::max(worst, shared.lower(r) - (shared.constraints.row(r).dot(y) - y(2 * steps)));
+    }
+  }
+  return worst;
+}
+
+// One slack per obstacle: an obstacle that needs relaxing does not loosen the CBF of another.
+// With one shared slack (what the LMPC solves first), the neighbour's rows are violated for free.
+TEST(Lmpc, EachObstacleHasItsOwnSlack) {
+  std::vector<Obstacle> obstacles = {Obstacle::MakeCircle({{0.42, 0.30}, 0.26}).value(),    // too close: needs slack
+                                     Obstacle::MakeCircle({{0.51, -0.83}, 0.41}).value()};  // on the way round it
+  FootstepInput input = WalkingInput(&obstacles);
+  Lmpc lmpc;
+  const FootstepPlan& plan = lmpc.Solve(input);
+  ASSERT_EQ(plan.status, FootstepStatus::kObstacleRelaxed);
+  ASSERT_EQ(lmpc.last_slack_layout(), SlackLayout::kPerObstacle);
+  const QpProblem& problem = lmpc.last_problem();
+  const Eigen::VectorXd& z = lmpc.last_solution();
+  const int steps = plan.horizon, in_range = static_cast<int>(obstacles.size());
+  ASSERT_EQ(problem.variables(), 2 * steps + in_range);
+  ASSERT_EQ(problem.rows, 4 * steps + in_range * steps);
+  EXPECT_LE(problem.MaxViolation(z), 1e-6);
+  EXPECT_GT(z(2 * steps), 1e-3);  // the close obstacle's slack
+  EXPECT_NEAR(plan.slack, z.tail(in_range).maxCoeff(), 1e-12);
+  EXPECT_EQ(plan.relaxed_obstacles, 1);
+  EXPECT_LE(KinematicViolation(input, plan, lmpc.params()), 1e-5);
+  for (int i = 1; i < in_range; ++i) {
+    EXPECT_LE(z(2 * steps + i), lmpc.params().slack_tolerance);
+    EXPECT_LE(ObstacleCbfViolation(input, plan, lmpc.params(), i), 1e-5) << "obstacle " << i;
+  }
+
+  // The shared-slack answer lets the neighbour's CBF give way (by about 7 cm here).
+  EXPECT_GT(SharedSlackLoosening(lmpc, input, z), 0.03);
+}
+
+// Fitted slacks make every obstacle row hold with the least slack, in both layouts.
+TEST_F(RecordedInputs, FittedSlacksAreTheLeastThatHoldEveryObstacleRow) {
+  Lmpc lmpc;
+  QpProblem problem;
+  FootstepPlan plan;
+  DeterministicRng rng(5);
+  int checked = 0;
+  for (size_t i = 0; i < inputs_->size(); i += 11) {
+    for (SlackLayout layout : {SlackLayout::kShared, SlackLayout::kPerObstacle}) {
+      lmpc.BuildProblem((*inputs_)[i], &problem, &plan, 0.0, layout);
+      if (plan.obstacle_constraints < 2) continue;
+      const int steps = plan.horizon;
+      Eigen::VectorXd z(2 * steps);
+      for (int k = 0; k < steps; ++k) {
+        z.segment<2>(2 * k) = (*inputs_)[i].com.position + Eigen::Vector2d(rng.Uniform(-0.5, 1.0), rng.Uniform(-0.5, 0.5));
+      }
+      lmpc.FitSlacks(problem, &z);
+      ASSERT_EQ(z.size(), problem.variables());
+      const int slacks = problem.variables() - 2 * steps;
+      std::vector<double> tightest(slacks, std::numeric_limits<double>::infinity());
+      for (int r = 4 * steps; r < problem.rows; ++r) {
+        const double margin = problem.constraints.row(r).dot(z) - problem.lower(r);
+        EXPECT_GE(margin, -1e-12) << "row " << r;
+        const int s = layout == SlackLayout::kShared ? 0 : (r - 4 * steps) / steps;
+        tightest[s] = std::min(tightest[s], margin);
+      }
+      // Least: a positive slack leaves some row of its own exactly at its bound.
+      for (int s = 0; s < slacks; ++s) {
+        EXPECT_GE(z(2 * steps + s), 0.0);
+        if (z(2 * steps + s) > 0.0) EXPECT_NEAR(tightest[s], 0.0, 1e-12) << "slack " << s;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+// Random close obstacle fields: every plan that needed slack is the optimum of the per-obstacle
+// QP (IPOPT on the same problem), and every optimal plan keeps every CBF without slack.
+TEST(Lmpc, RelaxedPlansAreThePerObstacleOptimum) {
+  DeterministicRng rng(11);
+  auto ipopt = MakeIpoptQpSolver();
+  int relaxed = 0, optimal = 0, loosened = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Obstacle> obstacles;
+    const int count = 2 + trial % 4;
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Vector2d centre(rng.Uniform(0.3, 2.5), rng.Uniform(-1.5, 1.5));
+      obstacles.push_back(Obstacle::MakeCircle({centre, rng.Uniform(0.15, 0.45)}).value());
+    }
+    FootstepInput input = WalkingInput(&obstacles);
+    Lmpc lmpc;
+    const FootstepPlan& plan = lmpc.Solve(input);
+    if (plan.status == FootstepStatus::kOptimal) {
+      ++optimal;
+      EXPECT_LE(CbfViolation(input, plan, lmpc.params()), 1e-5);
+      continue;
+    }
+    if (plan.status != FootstepStatus::kObstacleRelaxed) continue;
+    ++relaxed;
+    ASSERT_EQ(lmpc.last_slack_layout(), SlackLayout::kPerObstacle) << "trial " << trial;
+    const QpProblem& problem = lmpc.last_problem();
+    const Eigen::VectorXd& z = lmpc.last_solution();
+    Eigen::VectorXd reference;
+    ASSERT_EQ(ipopt->Solve(problem, false, &reference).status, QpStatus::kSolved);
+    EXPECT_NEAR(problem.Objective(z), problem.Objective(reference), 1e-5 * std::max(1.0, std::abs(problem.Objective(reference))))
+        << "trial " << trial;
+    EXPECT_LE(KinematicViolation(input, plan, lmpc.params()), 1e-5);
+    EXPECT_GE(plan.relaxed_obstacles, 1);
+    loosened += SharedSlackLoosening(lmpc, input, z) > 1e-3;
+  }
+  EXPECT_GE(relaxed, 10);
+  EXPECT_GE(optimal, 5);
+  EXPECT_GE(loosened, 2) << "a shared slack loosens some neighbours' CBFs";
+  std::printf("%d relaxed (%d where one shared slack would loosen an obstacle that needs none), %d optimal of 60\n",
+              relaxed, loosened, optimal);
+}
+
+// Reads tests/mpc/data/bleic-spurious-infeasible.txt (its layout is in its header).
+void ReadRecordedQp(QpProblem* problem, Eigen::VectorXd* start) {
+  std::ifstream in(std::string(CARROT_MPC_TEST_DATA) + "/bleic-spurious-infeasible.txt");
+  ASSERT_TRUE(in.good());
+  std::vector<double> numbers;
+  std::string token;
+  while (in >> token) {
+    if (token[0] == '#') {
+      std::getline(in, token);
+      continue;
+    }
+    numbers.push_back(std::stod(token));  // strtod reads "inf" and "-inf"
+  }
+  ASSERT_GE(numbers.size(), 2u);
+  const int n = static_cast<int>(numbers[0]), rows = static_cast<int>(numbers[1]);
+  ASSERT_EQ(numbers.size(), static_cast<size_t>(2 + n * n + 3 * n + rows * (n + 2) + n));
+  size_t at = 2;
+  problem->Resize(n, rows);
+  problem->rows = rows;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) problem->hessian(i, j) = numbers[at++];
+  for (int i = 0; i < n; ++i) {
+    problem->gradient(i) = numbers[at++];
+    problem->variable_lower(i) = numbers[at++];
+    problem->variable_upper(i) = numbers[at++];
+  }
+  for (int r = 0; r < rows; ++r) {
+    for (int j = 0; j < n; ++j) problem->constraints(r, j) = numbers[at++];
+    problem->lower(r) = numbers[at++];
+    problem->upper(r) = numbers[at++];
+  }
+  start->resize(n);
+  for (int i = 0; i < n; ++i) (*start)(i) = numbers[at++];
+}
+
+// A feasible LMPC QP on which BLEIC, started from an infeasible warm start, reports "no feasible
+// point": the solver retries from zero, so the LMPC does not report the step infeasible (a fall).
+TEST(AlglibQp, ANoFeasiblePointVerdictFromAWarmStartIsRetried) {
+  QpProblem problem;
+  Eigen::VectorXd start;
+  ReadRecordedQp(&problem, &start);
+  ASSERT_GT(problem.MaxViolation(start), 0.01);  // an infeasible start
+  Eigen::VectorXd z = start;
+  const QpResult result = MakeAlglibQpSolver()->Solve(problem, /*warm_start=*/true, &z);
+  EXPECT_NE(result.detail.find("after terminationtype -3"), std::string::npos)
+      << "this ALGLIB no longer reports -3 here, so the case does not test the retry: " << result.detail;
+  ASSERT_EQ(result.status, QpStatus::kSolved) << result.detail;
+  EXPECT_LE(problem.MaxViolation(z), 1e-8);
+  Eigen::VectorXd reference;
+  ASSERT_EQ(MakeIpoptQpSolver()->Solve(problem, false, &reference).status, QpStatus::kSolved);
+  EXPECT_NEAR(problem.Objective(z), problem.Objective(reference), 1e-6 * std::abs(problem.Objective(reference)));
 }
 
 TEST(Lmpc, FreeWalkHeadsForTheTarget) {

@@ -131,14 +131,13 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
       if (in_range[i] < options.required_obstacles || (seen++ % stride) != 0) continue;
       alglib_ms.push_back(solved.solve_time_us / 1000.0);
       const auto t0 = Clock::now();
-      builder.BuildProblem(inputs[i], &problem, &plan);
-      const QpResult b = ipopt->Solve(problem, have_ipopt, &ipopt_z);
+      // The QP the LMPC answered (one slack per obstacle when its plan needed slack).
+      builder.BuildProblem(inputs[i], &problem, &plan, 0.0, lmpc.last_slack_layout());
+      const QpResult b = ipopt->Solve(problem, have_ipopt && ipopt_z.size() == problem.variables(), &ipopt_z);
       ipopt_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       have_ipopt = b.status == QpStatus::kSolved;
       if (have_ipopt && IsUsable(solved.status)) {
-        lmpc_z.resize(problem.variables());
-        for (int k = 0; k < solved.horizon; ++k) lmpc_z.segment<2>(2 * k) = solved.footsteps[k];
-        lmpc_z(2 * solved.horizon) = solved.slack;
+        lmpc_z = lmpc.last_solution();
         const double fa = problem.Objective(lmpc_z), fb = problem.Objective(ipopt_z);
         report.max_objective_gap = std::max(report.max_objective_gap, std::abs(fa - fb) / std::max(1.0, std::abs(fb)));
       }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "carrot/mpc/qp_solvers.h"
 
@@ -39,17 +40,26 @@ class AlglibQpSolver final : public QpSolver {
       al_(r) = ToAlglibBound(problem.lower(r));
       au_(r) = ToAlglibBound(problem.upper(r));
     }
+    const bool started = warm_start && solution->size() == n;
+    std::string retried;
     try {
       alglib::minqpsetquadraticterm(state_, h_, /*isupper=*/true);
       alglib::minqpsetlinearterm(state_, g_);
       alglib::minqpsetbc(state_, lower_, upper_);
       alglib::minqpsetlc2dense(state_, a_, al_, au_, m);
-      if (warm_start && solution->size() == n) {
-        for (int i = 0; i < n; ++i) x_(i) = (*solution)(i);
-        alglib::minqpsetstartingpoint(state_, x_);
-      }
+      for (int i = 0; i < n; ++i) x_(i) = started ? (*solution)(i) : 0.0;
+      alglib::minqpsetstartingpoint(state_, x_);  // without one, the state keeps an earlier call's
       alglib::minqpoptimize(state_);
       alglib::minqpresultsbuf(state_, x_, report_);
+      // BLEIC can report "no feasible point" (-3) after starting from an infeasible warm start
+      // on a problem that has one (a recorded LMPC case is in tests/mpc/data): once more from zero.
+      if (started && report_.terminationtype == -3) {
+        retried = " (after terminationtype -3 from the warm start)";
+        for (int i = 0; i < n; ++i) x_(i) = 0.0;
+        alglib::minqpsetstartingpoint(state_, x_);
+        alglib::minqpoptimize(state_);
+        alglib::minqpresultsbuf(state_, x_, report_);
+      }
     } catch (const alglib::ap_error& error) {
       // ALGLIB refuses non-finite or overflowing data with an exception: a failed solve, not a crash.
       QpResult result;
@@ -63,7 +73,7 @@ class AlglibQpSolver final : public QpSolver {
     QpResult result;
     result.iterations = static_cast<int>(report_.inneriterationscount + report_.outeriterationscount);
     const int code = static_cast<int>(report_.terminationtype);
-    result.detail = "alglib terminationtype " + std::to_string(code);
+    result.detail = "alglib terminationtype " + std::to_string(code) + retried;
     // ALGLIB minqp: 1, 2, 4 converged (function, step, gradient tests); 5 iteration limit; 7
     // stopping conditions too stringent; 8 stopped on request; -2, -3 no feasible point.
     if (code == -3 || code == -2) {

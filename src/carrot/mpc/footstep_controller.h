@@ -49,6 +49,9 @@ struct FootstepPlan {
   std::array<ComState, kMaxHorizon + 1> predicted;          // CoM at step boundaries x_0 .. x_N
   std::array<double, kMaxHorizon + 1> predicted_heading{};  // theta_0 .. theta_N
   double slack = 0.0;             // largest obstacle-constraint relaxation, m
+  // Obstacles whose constraints may be relaxed by more than the slack tolerance (LMPC: those
+  // whose own slack needed it; every obstacle in range where only a shared slack was solved).
+  int relaxed_obstacles = 0;
   double max_violation = 0.0;     // of the hard constraints, checked after the solve
   int obstacle_constraints = 0;   // obstacles within range this solve
   int iterations = 0;

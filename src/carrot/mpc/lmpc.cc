@@ -51,7 +51,8 @@ Lmpc::Lmpc(const LmpcParams& params, const LipParams& lip) : params_(params), li
   }
   solver_ = MakeAlglibQpSolver(params_.solver);
   if (params_.active_set_shortcut) solver_ = MakeActiveSetShortcut(std::move(solver_));
-  problem_.Resize(variables(), 4 * params_.horizon + 16 * params_.horizon);
+  relaxed_solver_ = MakeAlglibQpSolver(params_.solver);
+  problem_.Resize(2 * params_.horizon + 1, 4 * params_.horizon + 16 * params_.horizon);
   in_range_.reserve(64);
   Reset();
 }
@@ -60,8 +61,9 @@ Lmpc::~Lmpc() = default;
 
 void Lmpc::Reset() {
   has_solution_ = false;
-  solution_.setZero(variables());
+  solution_.setZero(2 * params_.horizon + 1);
   plan_ = FootstepPlan();
+  last_layout_ = SlackLayout::kShared;
 }
 
 double Lmpc::ForwardVelocityLimit(double turn_rate) const {
@@ -90,10 +92,8 @@ std::array<double, kMaxHorizon> Lmpc::GovernTurnRates(const std::array<double, k
 }
 
 void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan,
-                        double velocity_margin) const {
+                        double velocity_margin, SlackLayout slacks) const {
   const int steps = params_.horizon;
-  const int n = variables();
-  const int slack = 2 * steps;
   const double remaining = std::max(0.0, lip_.step_duration() - input.time_in_step);
 
   // x_0: predicted state at the end of the step in progress (SPEC 5).
@@ -126,11 +126,14 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
   }
   const int in_range = static_cast<int>(in_range_.size());
   const int rows = 4 * steps + in_range * steps;
+  // Variables: footsteps f_0..f_{N-1} at 2k, 2k + 1, then the slacks: one at 2N, or obstacle i's at 2N + i.
+  const int slack_count = slacks == SlackLayout::kShared ? 1 : in_range;
+  const int n = 2 * steps + slack_count;
   problem->Resize(n, std::max<int>(rows, static_cast<int>(problem->constraints.rows())));
   problem->rows = rows;
   problem->constraints.topRows(rows).setZero();
 
-  // Cost: sum_k |p_k - c|^2 (SPEC 5) plus the exact penalty on the slack.
+  // Cost: sum_k |p_k - c|^2 (SPEC 5) plus the exact penalty on every slack.
   problem->hessian.setZero();
   problem->gradient.setZero();
   for (int k = 1; k <= steps; ++k) {
@@ -145,11 +148,13 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
       problem->gradient(2 * i + 1) += 2.0 * position_gain_[k][i] * error.y();
     }
   }
-  problem->hessian(slack, slack) = params_.slack_regularisation;
-  problem->gradient(slack) = params_.slack_penalty;
   problem->variable_lower.setConstant(-kInf);
   problem->variable_upper.setConstant(kInf);
-  problem->variable_lower(slack) = 0.0;
+  for (int slack = 2 * steps; slack < n; ++slack) {
+    problem->hessian(slack, slack) = params_.slack_regularisation;
+    problem->gradient(slack) = params_.slack_penalty;
+    problem->variable_lower(slack) = 0.0;
+  }
 
   int row = 0;
   const std::array<double, kMaxHorizon> no_gain{};
@@ -188,11 +193,13 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
     }
   }
 
-  // Linear discrete CBF per obstacle in range: h(p_{k+1}) + (gamma - 1) h(p_k) + slack >= 0.
+  // Linear discrete CBF per obstacle in range: h(p_{k+1}) + (gamma - 1) h(p_k) + slack >= 0,
+  // obstacle i's N rows at 4N + iN.
   int obstacles_used = 0;
   {
     const double clearance = params_.robot_radius + params_.cbf_margin;
     for (const BoundaryPoint& boundary : in_range_) {
+      const int slack = 2 * steps + (slacks == SlackLayout::kShared ? 0 : obstacles_used);
       ++obstacles_used;
       const Eigen::Vector2d& normal = boundary.normal;
       auto h_free = [&](int k) { return normal.dot(free_position[k] - boundary.closest) - clearance; };
@@ -244,16 +251,22 @@ void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan
     z->segment<2>(2 * k) = foot;
     state = lip_.Evolve(state, foot, lip_.step_duration());
   }
-  // Slack just large enough for the obstacle rows at this point.
-  const int slack = 2 * steps;
-  (*z)(slack) = 0.0;
-  double need = 0.0;
-  for (int r = 4 * steps; r < problem_.rows; ++r) need = std::max(need, problem_.lower(r) - problem_.constraints.row(r).dot(*z));
-  (*z)(slack) = need;
+  FitSlacks(problem_, z);
 }
 
-void Lmpc::Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, FootstepPlan* plan) const {
-  (void)input;
+void Lmpc::FitSlacks(const QpProblem& problem, Eigen::VectorXd* z) const {
+  const int steps = params_.horizon;
+  const int slack_count = problem.variables() - 2 * steps;
+  z->conservativeResize(problem.variables());
+  z->tail(slack_count).setZero();
+  for (int r = 4 * steps; r < problem.rows; ++r) {
+    const int slack = 2 * steps + (slack_count == 1 ? 0 : (r - 4 * steps) / steps);
+    const double footsteps = problem.constraints.row(r).head(2 * steps).dot(z->head(2 * steps));
+    (*z)(slack) = std::max((*z)(slack), problem.lower(r) - footsteps);  // each row's slack coefficient is 1
+  }
+}
+
+void Lmpc::Evaluate(const QpProblem& problem, const Eigen::VectorXd& z, FootstepPlan* plan) const {
   const int steps = params_.horizon;
   ComState state = plan->predicted[0];
   for (int k = 0; k < steps; ++k) {
@@ -261,12 +274,19 @@ void Lmpc::Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, Footst
     state = lip_.Evolve(state, plan->footsteps[k], lip_.step_duration());
     plan->predicted[k + 1] = state;
   }
-  plan->slack = z(2 * steps);
+  const int slack_count = problem.variables() - 2 * steps;
+  plan->slack = slack_count > 0 ? std::max(0.0, z.tail(slack_count).maxCoeff()) : 0.0;
+  plan->relaxed_obstacles = 0;
+  if (plan->slack > params_.slack_tolerance) {
+    // A shared slack may loosen every obstacle's rows; a per-obstacle one only its own.
+    plan->relaxed_obstacles = slack_count == 1 ? plan->obstacle_constraints
+                                               : static_cast<int>((z.tail(slack_count).array() > params_.slack_tolerance).count());
+  }
   // Hard (kinematic) rows are the first 4N rows of the problem.
   double violation = 0.0;
   for (int r = 0; r < 4 * steps; ++r) {
-    const double value = problem_.constraints.row(r).dot(z);
-    violation = std::max({violation, problem_.lower(r) - value, value - problem_.upper(r)});
+    const double value = problem.constraints.row(r).dot(z);
+    violation = std::max({violation, problem.lower(r) - value, value - problem.upper(r)});
   }
   plan->max_violation = violation;
 }
@@ -283,7 +303,7 @@ const FootstepPlan& Lmpc::Solve(const FootstepInput& input) {
 
 void Lmpc::SolveWithMargin(const FootstepInput& input, double velocity_margin) {
   FootstepPlan plan;
-  BuildProblem(input, &problem_, &plan, velocity_margin);
+  BuildProblem(input, &problem_, &plan, velocity_margin, SlackLayout::kShared);
   // Warm start (BLEIC is fast from a feasible point and slow from an infeasible one):
   // within a step, the previous answer; at a new step, the previous answer shifted by one
   // footstep with a kinematically consistent last footstep; else a feasible-by-construction rollout.
@@ -302,24 +322,67 @@ void Lmpc::SolveWithMargin(const FootstepInput& input, double velocity_margin) {
     }
   }
   last_stance_ = input.stance;
+  last_layout_ = SlackLayout::kShared;
   const QpResult result = solver_->Solve(problem_, /*warm_start=*/true, &solution_);
-  Evaluate(input, solution_, &plan);
+  Evaluate(problem_, solution_, &plan);
   plan.iterations = result.iterations;
-  if (result.status == QpStatus::kInfeasible || plan.max_violation > params_.feasibility_tolerance * 100.0) {
-    plan.status = FootstepStatus::kInfeasible;
-  } else if (result.status == QpStatus::kNotConverged &&
-             problem_.MaxViolation(solution_) <= params_.feasibility_tolerance) {
-    plan.status = FootstepStatus::kNotConverged;  // every row, obstacle rows included, re-checked
-  } else if (result.status != QpStatus::kSolved) {
-    plan.status = FootstepStatus::kSolverFailure;
-  } else if (plan.slack > params_.slack_tolerance) {
-    plan.status = FootstepStatus::kObstacleRelaxed;
-  } else {
-    plan.status = FootstepStatus::kOptimal;
-  }
+  plan.status = Classify(result, problem_, solution_, plan);
+  // The shared slack first: with slack 0 its answer is also the per-obstacle problem's optimum
+  // (its KKT multipliers satisfy the per-obstacle KKT conditions: each obstacle's row multipliers
+  // sum to at most their total, which the shared slack's condition keeps <= the penalty). A plan
+  // that needed slack is solved again with one slack per obstacle.
+  if (plan.status == FootstepStatus::kObstacleRelaxed) SolvePerObstacle(input, velocity_margin, &plan);
   has_solution_ = IsUsable(plan.status);
-  if (!has_solution_) solution_.setZero(variables());
+  if (!has_solution_) solution_.setZero(problem_.variables());
   plan_ = plan;
+}
+
+bool Lmpc::SolvePerObstacle(const FootstepInput& input, double velocity_margin, FootstepPlan* plan) {
+  FootstepPlan relaxed;
+  BuildProblem(input, &relaxed_problem_, &relaxed, velocity_margin, SlackLayout::kPerObstacle);
+  // From the shared answer's footsteps, each slack the least its rows need: a feasible start.
+  // Should ALGLIB still find no answer there, once more from the rollout (feasible by construction).
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    relaxed_solution_ = solution_.head(2 * params_.horizon);
+    if (attempt == 1) RolloutWarmStart(input, relaxed, 0, &relaxed_solution_);
+    FitSlacks(relaxed_problem_, &relaxed_solution_);
+    const QpResult result = relaxed_solver_->Solve(relaxed_problem_, /*warm_start=*/true, &relaxed_solution_);
+    Evaluate(relaxed_problem_, relaxed_solution_, &relaxed);
+    relaxed.status = Classify(result, relaxed_problem_, relaxed_solution_, relaxed);
+    relaxed.iterations = plan->iterations + result.iterations;
+    if (IsUsable(relaxed.status)) {
+      *plan = relaxed;
+      last_layout_ = SlackLayout::kPerObstacle;
+      // The next solve warm-starts from these footsteps (in the shared layout).
+      solution_.head(2 * params_.horizon) = relaxed_solution_.head(2 * params_.horizon);
+      FitSlacks(problem_, &solution_);
+      return true;
+    }
+  }
+  // Kept: the shared answer (kinematics hold, every obstacle counted as relaxed).
+  return false;
+}
+
+FootstepStatus Lmpc::Classify(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z,
+                              const FootstepPlan& plan) const {
+  if (result.status == QpStatus::kInfeasible || plan.max_violation > params_.feasibility_tolerance * 100.0) {
+    return FootstepStatus::kInfeasible;
+  }
+  if (result.status != QpStatus::kSolved &&
+      !(result.status == QpStatus::kNotConverged && problem.MaxViolation(z) <= params_.feasibility_tolerance)) {
+    return FootstepStatus::kSolverFailure;
+  }
+  // Solved, or stopped early at a point whose every row (obstacle rows included) is re-checked.
+  if (plan.slack > params_.slack_tolerance) return FootstepStatus::kObstacleRelaxed;
+  return result.status == QpStatus::kSolved ? FootstepStatus::kOptimal : FootstepStatus::kNotConverged;
+}
+
+const QpProblem& Lmpc::last_problem() const {
+  return last_layout_ == SlackLayout::kShared ? problem_ : relaxed_problem_;
+}
+
+const Eigen::VectorXd& Lmpc::last_solution() const {
+  return last_layout_ == SlackLayout::kShared ? solution_ : relaxed_solution_;
 }
 
 void Lmpc::LastHalfPlanes(std::vector<CbfHalfPlane>* out) const {

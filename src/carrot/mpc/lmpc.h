@@ -1,6 +1,8 @@
 #pragma once
 // Linear LIP-MPC (SPEC 5): with the turning rates fixed beforehand, every constraint is linear in
-// the N future footsteps and the problem is a QP with 2N + 1 variables (footsteps and one slack).
+// the N future footsteps and the problem is a QP in the 2N footstep coordinates and the slacks of
+// the obstacle constraints (an exact L1 penalty each). Its answer has one slack per obstacle in
+// range, so that relaxing one obstacle never loosens another's CBF (see Solve in the .cc).
 #include <memory>
 
 #include "carrot/mpc/footstep_controller.h"
@@ -21,8 +23,8 @@ struct LmpcParams {
   double robot_radius = 0.25;          // r_robot, m (ours)
   double cbf_margin = 0.05;            // extra clearance for the CoM sway between step ends, m (ours)
   double obstacle_range = 4.0;         // obstacles closer than this get a CBF, m
-  double slack_penalty = 1000.0;       // exact-penalty weight on the obstacle slack (per m)
-  double slack_regularisation = 1e-6;  // keeps the slack's Hessian entry positive
+  double slack_penalty = 1000.0;       // exact-penalty weight on each obstacle slack (per m)
+  double slack_regularisation = 1e-6;  // keeps each slack's Hessian entry positive
   double feasibility_tolerance = 1e-6; // accepted violation of the hard constraints
   double slack_tolerance = 1e-5;       // slack above this reports kObstacleRelaxed, m
   // Turn-rate governor (ours): a commanded omega_k whose maneuverability bound lies below the
@@ -40,6 +42,10 @@ struct LmpcParams {
   double velocity_margin = 0.0;
 };
 
+// Where the obstacle rows get their slack: one shared by every obstacle (2N + 1 variables), or
+// one per obstacle in range (2N + M).
+enum class SlackLayout { kShared, kPerObstacle };
+
 class Lmpc final : public FootstepController {
  public:
   explicit Lmpc(const LmpcParams& params = {}, const LipParams& lip = {});
@@ -54,12 +60,17 @@ class Lmpc final : public FootstepController {
   // Builds the QP for `input` without solving it (for tests and the IPOPT reference).
   // `velocity_margin` tightens the walking-velocity rows (LmpcParams::velocity_margin).
   void BuildProblem(const FootstepInput& input, QpProblem* problem, FootstepPlan* plan,
-                    double velocity_margin = 0.0) const;
-  // Fills predicted states and checks the hard constraints for a candidate z.
-  void Evaluate(const FootstepInput& input, const Eigen::VectorXd& z, FootstepPlan* plan) const;
+                    double velocity_margin = 0.0, SlackLayout slacks = SlackLayout::kShared) const;
+  // Sets z's slacks (after its 2N footstep coordinates; z is resized to `problem`, one this LMPC
+  // built in either layout) to the least that the obstacle rows of `problem` need at z's footsteps.
+  void FitSlacks(const QpProblem& problem, Eigen::VectorXd* z) const;
   const LmpcParams& params() const { return params_; }
   const LipModel& lip() const { return lip_; }
-  int variables() const { return 2 * params_.horizon + 1; }
+  // The QP the last Solve answered and its answer z (footsteps, then its slacks): the
+  // per-obstacle problem whenever the plan needed slack, else the shared one.
+  const QpProblem& last_problem() const;
+  const Eigen::VectorXd& last_solution() const;
+  SlackLayout last_slack_layout() const { return last_layout_; }
 
  private:
   // Upper bound of the heading-frame forward velocity at a step end while turning at `turn_rate`.
@@ -69,8 +80,15 @@ class Lmpc final : public FootstepController {
                                                   double heading0) const;
   // One build and solve into plan_ (without its solve time).
   void SolveWithMargin(const FootstepInput& input, double velocity_margin);
+  // The per-obstacle re-solve of a plan that needed slack (see .cc); false when it found no answer.
+  bool SolvePerObstacle(const FootstepInput& input, double velocity_margin, FootstepPlan* plan);
   // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc).
   void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, Eigen::VectorXd* z) const;
+  // Fills predicted states, slack and hard-constraint violation of a candidate z of `problem`.
+  void Evaluate(const QpProblem& problem, const Eigen::VectorXd& z, FootstepPlan* plan) const;
+  // The status of an answer of `problem` that `solver` returned as `result`.
+  FootstepStatus Classify(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z,
+                          const FootstepPlan& plan) const;
 
   LmpcParams params_;
   LipModel lip_;
@@ -81,10 +99,12 @@ class Lmpc final : public FootstepController {
   std::array<Eigen::Matrix2d, kMaxHorizon + 1> free_response_;
 
   mutable std::vector<BoundaryPoint> in_range_;  // scratch of BuildProblem, reused across calls
-  std::unique_ptr<QpSolver> solver_;
-  QpProblem problem_;
-  Eigen::VectorXd solution_;
+  std::unique_ptr<QpSolver> solver_;           // the shared-slack problem, warm-started solve to solve
+  std::unique_ptr<QpSolver> relaxed_solver_;   // the per-obstacle problem
+  QpProblem problem_, relaxed_problem_;
+  Eigen::VectorXd solution_, relaxed_solution_;
   Eigen::VectorXd rollout_;  // scratch for the alternative warm start
+  SlackLayout last_layout_ = SlackLayout::kShared;
   bool has_solution_ = false;
   Stance last_stance_ = Stance::kLeft;
   FootstepPlan plan_;

@@ -347,6 +347,15 @@ Eigen::MatrixXd NmpcProblem::LagrangianHessian(const Eigen::VectorXd& z, double 
   return h;
 }
 
+double NmpcProblem::RowViolation(const Eigen::VectorXd& z) const {
+  double violation = HardViolation(z);
+  for (int r = hard_rows(); r < rows(); ++r) {
+    const double value = RowTerm(z, r).value;
+    violation = std::max({violation, row_lower_(r) - value, value - row_upper_(r)});
+  }
+  return violation;
+}
+
 double NmpcProblem::HardViolation(const Eigen::VectorXd& z) const {
   double violation = 0.0;
   for (int r = 0; r < hard_rows(); ++r) {
@@ -574,8 +583,15 @@ const FootstepPlan& Nmpc::Solve(const FootstepInput& input) {
   if (plan.max_violation > params_.feasibility_tolerance) {
     plan.status = status == Ipopt::Infeasible_Problem_Detected || solved ? FootstepStatus::kInfeasible
                                                                         : FootstepStatus::kSolverFailure;
+  } else if (plan.slack > params_.slack_tolerance) {
+    plan.status = FootstepStatus::kObstacleRelaxed;
+    plan.relaxed_obstacles = plan.obstacle_constraints;  // one shared slack: any of them
+  } else if (solved) {
+    plan.status = FootstepStatus::kOptimal;
   } else {
-    plan.status = plan.slack > params_.slack_tolerance ? FootstepStatus::kObstacleRelaxed : FootstepStatus::kOptimal;
+    // IPOPT stopped before its tests: safe only if every row, obstacle rows included, holds.
+    plan.status = problem_.RowViolation(solution_) <= params_.feasibility_tolerance ? FootstepStatus::kNotConverged
+                                                                                    : FootstepStatus::kSolverFailure;
   }
   ComState state = problem_.x0();
   plan.predicted[0] = state;

@@ -94,6 +94,8 @@ class NmpcProblem {
   const Eigen::VectorXd& variable_upper() const { return variable_upper_; }
   // Largest violation of the hard rows and the variable bounds at z.
   double HardViolation(const Eigen::VectorXd& z) const;
+  // The same over every row (obstacle rows too, with z's slack) and the variable bounds.
+  double RowViolation(const Eigen::VectorXd& z) const;
 
   const ComState& x0() const { return x0_; }
   double heading0() const { return heading0_; }
