@@ -256,8 +256,11 @@ BenchReport RunBenchmarks(const BenchOptions& options) {
       expert.Reset(scenarios[i], 1);
       const LocalMap map;
       const auto t0 = Clock::now();
-      expert.Plan(PlannerObservation{&scenarios[i], RestingState(scenarios[i].start, scenarios[i].InitialHeading()),
-                                     &map, 0});
+      PlannerObservation observation;
+      observation.scenario = &scenarios[i];
+      observation.walker = RestingState(scenarios[i].start, scenarios[i].InitialHeading());
+      observation.local_map = &map;
+      expert.Plan(observation);
       replan_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     report.rrt_plan_ms = ComputeTimingStats(plan_ms);
