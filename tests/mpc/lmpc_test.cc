@@ -315,7 +315,9 @@ TEST_F(RecordedInputs, FittedSlacksAreTheLeastThatHoldEveryObstacleRow) {
       // Least: a positive slack leaves some row of its own exactly at its bound.
       for (int s = 0; s < slacks; ++s) {
         EXPECT_GE(z(2 * steps + s), 0.0);
-        if (z(2 * steps + s) > 0.0) EXPECT_NEAR(tightest[s], 0.0, 1e-12) << "slack " << s;
+        if (z(2 * steps + s) > 0.0) {
+          EXPECT_NEAR(tightest[s], 0.0, 1e-12) << "slack " << s;
+        }
       }
       ++checked;
     }

@@ -97,7 +97,10 @@ TEST(RrtExpert, CommandsStayInsideTheActionBounds) {
   planner.Reset(scenario, 4);
   const LocalMap map;
   for (double heading : {-3.0, -1.0, 0.0, 1.5, 3.1}) {
-    PlannerObservation observation{&scenario, RestingState({0.0, 0.0}, heading), &map, 0};
+    PlannerObservation observation;
+    observation.scenario = &scenario;
+    observation.walker = RestingState({0.0, 0.0}, heading);
+    observation.local_map = &map;
     const SubgoalCommand command = planner.Plan(observation);
     EXPECT_GE(command.action.distance, 0.0);
     EXPECT_LE(command.action.distance, 3.0 + 1e-12);
@@ -120,7 +123,10 @@ TEST(RrtExpert, UnreachableGoalFallsBackToGoalDirectAndReportsFailures) {
   RrtExpertPlanner planner(params);
   planner.Reset(scenario, 1);
   const LocalMap map;
-  PlannerObservation observation{&scenario, RestingState({0.0, 0.0}, 0.0), &map, 0};
+  PlannerObservation observation;
+  observation.scenario = &scenario;
+  observation.walker = RestingState({0.0, 0.0}, 0.0);
+  observation.local_map = &map;
   const SubgoalCommand command = planner.Plan(observation);
   EXPECT_TRUE(planner.path().empty());
   EXPECT_EQ(planner.stats().failures, 1);

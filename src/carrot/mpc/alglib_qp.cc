@@ -41,24 +41,25 @@ class AlglibQpSolver final : public QpSolver {
       au_(r) = ToAlglibBound(problem.upper(r));
     }
     const bool started = warm_start && solution->size() == n;
+    // Always a starting point: without one, the state keeps an earlier call's.
+    auto optimise_from = [&](bool warm) {
+      for (int i = 0; i < n; ++i) x_(i) = warm ? (*solution)(i) : 0.0;
+      alglib::minqpsetstartingpoint(state_, x_);
+      alglib::minqpoptimize(state_);
+      alglib::minqpresultsbuf(state_, x_, report_);
+    };
     std::string retried;
     try {
       alglib::minqpsetquadraticterm(state_, h_, /*isupper=*/true);
       alglib::minqpsetlinearterm(state_, g_);
       alglib::minqpsetbc(state_, lower_, upper_);
       alglib::minqpsetlc2dense(state_, a_, al_, au_, m);
-      for (int i = 0; i < n; ++i) x_(i) = started ? (*solution)(i) : 0.0;
-      alglib::minqpsetstartingpoint(state_, x_);  // without one, the state keeps an earlier call's
-      alglib::minqpoptimize(state_);
-      alglib::minqpresultsbuf(state_, x_, report_);
+      optimise_from(started);
       // BLEIC can report "no feasible point" (-3) after starting from an infeasible warm start
       // on a problem that has one (a recorded LMPC case is in tests/mpc/data): once more from zero.
       if (started && report_.terminationtype == -3) {
         retried = " (after terminationtype -3 from the warm start)";
-        for (int i = 0; i < n; ++i) x_(i) = 0.0;
-        alglib::minqpsetstartingpoint(state_, x_);
-        alglib::minqpoptimize(state_);
-        alglib::minqpresultsbuf(state_, x_, report_);
+        optimise_from(false);
       }
     } catch (const alglib::ap_error& error) {
       // ALGLIB refuses non-finite or overflowing data with an exception: a failed solve, not a crash.

@@ -337,7 +337,7 @@ void Lmpc::SolveWithMargin(const FootstepInput& input, double velocity_margin) {
   plan_ = plan;
 }
 
-bool Lmpc::SolvePerObstacle(const FootstepInput& input, double velocity_margin, FootstepPlan* plan) {
+void Lmpc::SolvePerObstacle(const FootstepInput& input, double velocity_margin, FootstepPlan* plan) {
   FootstepPlan relaxed;
   BuildProblem(input, &relaxed_problem_, &relaxed, velocity_margin, SlackLayout::kPerObstacle);
   // From the shared answer's footsteps, each slack the least its rows need: a feasible start.
@@ -356,11 +356,10 @@ bool Lmpc::SolvePerObstacle(const FootstepInput& input, double velocity_margin, 
       // The next solve warm-starts from these footsteps (in the shared layout).
       solution_.head(2 * params_.horizon) = relaxed_solution_.head(2 * params_.horizon);
       FitSlacks(problem_, &solution_);
-      return true;
+      return;
     }
   }
   // Kept: the shared answer (kinematics hold, every obstacle counted as relaxed).
-  return false;
 }
 
 FootstepStatus Lmpc::Classify(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z,

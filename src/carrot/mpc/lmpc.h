@@ -80,8 +80,9 @@ class Lmpc final : public FootstepController {
                                                   double heading0) const;
   // One build and solve into plan_ (without its solve time).
   void SolveWithMargin(const FootstepInput& input, double velocity_margin);
-  // The per-obstacle re-solve of a plan that needed slack (see .cc); false when it found no answer.
-  bool SolvePerObstacle(const FootstepInput& input, double velocity_margin, FootstepPlan* plan);
+  // The per-obstacle re-solve of a plan that needed slack (see .cc); `plan` stays as it was when
+  // it finds no answer.
+  void SolvePerObstacle(const FootstepInput& input, double velocity_margin, FootstepPlan* plan);
   // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc).
   void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, Eigen::VectorXd* z) const;
   // Fills predicted states, slack and hard-constraint violation of a candidate z of `problem`.
@@ -99,7 +100,7 @@ class Lmpc final : public FootstepController {
   std::array<Eigen::Matrix2d, kMaxHorizon + 1> free_response_;
 
   mutable std::vector<BoundaryPoint> in_range_;  // scratch of BuildProblem, reused across calls
-  std::unique_ptr<QpSolver> solver_;           // the shared-slack problem, warm-started solve to solve
+  std::unique_ptr<QpSolver> solver_;           // the shared-slack problem, warm-started from solve to solve
   std::unique_ptr<QpSolver> relaxed_solver_;   // the per-obstacle problem
   QpProblem problem_, relaxed_problem_;
   Eigen::VectorXd solution_, relaxed_solution_;

@@ -347,18 +347,13 @@ Eigen::MatrixXd NmpcProblem::LagrangianHessian(const Eigen::VectorXd& z, double 
   return h;
 }
 
-double NmpcProblem::RowViolation(const Eigen::VectorXd& z) const {
-  double violation = HardViolation(z);
-  for (int r = hard_rows(); r < rows(); ++r) {
-    const double value = RowTerm(z, r).value;
-    violation = std::max({violation, row_lower_(r) - value, value - row_upper_(r)});
-  }
-  return violation;
-}
+double NmpcProblem::RowViolation(const Eigen::VectorXd& z) const { return ViolationOfRows(z, rows()); }
 
-double NmpcProblem::HardViolation(const Eigen::VectorXd& z) const {
+double NmpcProblem::HardViolation(const Eigen::VectorXd& z) const { return ViolationOfRows(z, hard_rows()); }
+
+double NmpcProblem::ViolationOfRows(const Eigen::VectorXd& z, int row_end) const {
   double violation = 0.0;
-  for (int r = 0; r < hard_rows(); ++r) {
+  for (int r = 0; r < row_end; ++r) {
     const double value = RowTerm(z, r).value;
     violation = std::max({violation, row_lower_(r) - value, value - row_upper_(r)});
   }

@@ -108,6 +108,8 @@ class NmpcProblem {
   struct Term;  // value, gradient and Hessian of one row or cost term over z
   Term CostTerm(const Eigen::VectorXd& z, int k) const;
   Term RowTerm(const Eigen::VectorXd& z, int row) const;
+  // Largest violation of rows 0 .. row_end - 1 and of the variable bounds at z.
+  double ViolationOfRows(const Eigen::VectorXd& z, int row_end) const;
 
   NmpcParams params_;
   const LipModel& lip_;
