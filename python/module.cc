@@ -30,10 +30,15 @@ EnvConfig ConfigFrom(const py::object& source, const std::string& walker, const 
     else if (key == "velocity_noise") config.stack.disturbances.velocity_noise = value.cast<double>();
     else if (key == "push_probability") config.stack.disturbances.push_probability = value.cast<double>();
     else if (key == "push_magnitude") config.stack.disturbances.push_magnitude = value.cast<double>();
-    else
+    else if (key == "reward") {
+      const auto name = value.cast<std::string>();
+      const auto variant = ParseRewardVariant(name);
+      if (!variant) throw py::value_error("reward '" + name + "' is not a variant (normalised, paper-literal)");
+      config.reward.variant = *variant;
+    } else
       throw py::type_error("unknown option '" + key +
                            "' (known: max_steps, mpc_rate_hz, goal_tolerance, velocity_noise, push_probability, "
-                           "push_magnitude)");
+                           "push_magnitude, reward)");
   }
   if (config.episode.max_steps < 1) throw py::value_error("max_steps must be at least 1");
   if (config.episode.mpc_rate_hz < 2.5) throw py::value_error("mpc_rate_hz must be at least 2.5");
@@ -129,6 +134,7 @@ std::string Run(const std::string& planner, const py::object& suite, int trials,
   if (planner == "policy") stack.policy_path = PolicyPath(policy);
   request.make_stack = MakeStackFactory(stack);
   request.episode = config.episode;
+  request.reward = config.reward;
   if (trials < 1) throw py::value_error("trials must be at least 1");
   StatusOr<std::vector<EpisodeResult>> results = Status::Ok();
   {

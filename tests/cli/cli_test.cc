@@ -106,6 +106,22 @@ TEST(Cli, RunJsonHasTheContractFields) {
       EXPECT_TRUE(e.contains(key)) << key;
   }
   EXPECT_NEAR(json["success_rate"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(json["reward"], "normalised");
+
+  // The same walk scored with the paper-literal reward: the outcomes and steps are the same, the
+  // rewards differ.
+  const CommandResult literal =
+      RunCarrot("run --planner lmpc --scenario " + path.string() + " --trials 2 --json --reward paper-literal", false);
+  ASSERT_EQ(literal.exit_code, 0);
+  const nlohmann::json other = nlohmann::json::parse(literal.output);
+  EXPECT_EQ(other["reward"], "paper-literal");
+  ASSERT_EQ(other["episodes"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(other["episodes"][i]["steps"], json["episodes"][i]["steps"]);
+    EXPECT_EQ(other["episodes"][i]["outcome"], json["episodes"][i]["outcome"]);
+    EXPECT_NE(other["episodes"][i]["reward"], json["episodes"][i]["reward"]);
+  }
+  EXPECT_NE(RunCarrot("run --planner lmpc --scenario " + path.string() + " --reward literal", false).exit_code, 0);
 }
 
 TEST(Cli, MujocoWalkerRunsThePlannersAndWritesJointTrajectoriesAndFrames) {

@@ -198,5 +198,33 @@ TEST(Demonstrations, CollectionIsReproducible) {
   EXPECT_EQ(a.grids, b.grids);
 }
 
+// The reward variant changes the rewards only, and the file says which one it holds.
+TEST(Demonstrations, TheRewardVariantIsRecorded) {
+  std::vector<Scenario> suite = EmbeddedSuite("train").value();
+  suite = {suite[40]};
+  CollectOptions options;
+  options.transitions = 60;
+  CollectStats stats;
+  const DemoDataset normalised = CollectDemonstrations(suite, options, &stats).value();
+  options.reward.variant = RewardVariant::kPaperLiteral;
+  const DemoDataset literal = CollectDemonstrations(suite, options, &stats).value();
+  EXPECT_EQ(normalised.actions, literal.actions);
+  EXPECT_EQ(normalised.scalars, literal.scalars);
+  EXPECT_NE(normalised.rewards, literal.rewards);
+  EXPECT_EQ(normalised.attributes.at("reward"), "normalised");
+  const fs::path file = TempPath("paper-literal.h5");
+  ASSERT_TRUE(WriteDemonstrations(file, literal).ok());
+  const DemoDataset read = ReadDemonstrations(file).value();
+  EXPECT_EQ(DemoRewardVariant(read, file).value(), RewardVariant::kPaperLiteral);
+
+  DemoDataset older = literal;  // a file from before the variants
+  older.attributes.erase("reward");
+  EXPECT_EQ(DemoRewardVariant(older, file).value(), RewardVariant::kNormalised);
+  older.attributes["reward"] = "literal";
+  const auto unknown = DemoRewardVariant(older, file);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.status().message().find("attribute 'reward'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace carrot

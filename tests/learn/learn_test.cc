@@ -616,6 +616,22 @@ TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
   EXPECT_EQ(last["rho"], 1.0);
   std::ifstream config(straight / "config.json");
   EXPECT_EQ(nlohmann::json::parse(config)["sac"]["cql_weight"], 5.0);
+  // The demonstrations' rewards must be the run's: a paper-literal run refuses the normalised file
+  // and takes a paper-literal one, and its config says so.
+  train::TrainOptions literal = options(TempFolder("cql-literal-refused"));
+  literal.reward = RewardVariant::kPaperLiteral;
+  const Status refused = train::Train(literal);
+  EXPECT_NE(refused.message().find("collect them again with carrot collect --reward paper-literal"), std::string::npos)
+      << refused.message();
+  DemoDataset literal_demos = SmallDemos();
+  literal_demos.attributes["reward"] = "paper-literal";
+  literal.demos = TempFolder("literal-demos") / "demos.h5";
+  ASSERT_TRUE(WriteDemonstrations(literal.demos, literal_demos).ok());
+  literal.episodes = 1;
+  ASSERT_TRUE(train::Train(literal).ok());
+  std::ifstream literal_config(literal.out / "config.json");
+  EXPECT_EQ(nlohmann::json::parse(literal_config)["reward"], "paper-literal");
+
   train::TrainOptions no_demos = options(TempFolder("cql-no-demos"));
   no_demos.demos.clear();
   EXPECT_NE(train::Train(no_demos).message().find("needs --demos"), std::string::npos);

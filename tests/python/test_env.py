@@ -44,6 +44,25 @@ class ResetAndStep(unittest.TestCase):
         self.assertAlmostEqual(s["d_c_prev"], 1.5)
         self.assertAlmostEqual(s["phi_c_prev"], 0.1)
 
+    def test_the_paper_literal_reward_changes_only_the_normalised_terms(self):
+        # train-00 has no obstacle: h = 1 at both times, so r_o is zeta = 0.4 instead of 1; the
+        # unchanged terms (heading, velocity) and the walk itself are the same.
+        literal = carrot.NavigationEnv(suite="train", seed=3, reward="paper-literal")
+        for env in (self.env, literal):
+            env.reset(seed=1, options={"scenario": "train-00"})
+        for _ in range(3):
+            a = self.env.step(np.array([2.0, 0.2]))
+            b = literal.step(np.array([2.0, 0.2]))
+            np.testing.assert_array_equal(a[0]["scalars"], b[0]["scalars"])
+            ta, tb = a[4]["reward_terms"], b[4]["reward_terms"]
+            self.assertAlmostEqual(ta["obstacle"], 1.0)
+            self.assertAlmostEqual(tb["obstacle"], 0.4)
+            for key in ("heading", "velocity"):
+                self.assertEqual(ta[key], tb[key])
+            self.assertAlmostEqual(b[1], sum(WEIGHTS[k] * tb[k] for k in WEIGHTS) + tb["terminal"], places=9)
+        with self.assertRaisesRegex(ValueError, "reward 'literal' is not a variant"):
+            carrot.NavigationEnv(reward="literal")
+
     def test_the_same_seed_gives_the_same_episodes(self):
         other = carrot.NavigationEnv(suite="train", seed=3)
         for env in (self.env, other):

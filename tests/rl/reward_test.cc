@@ -109,5 +109,47 @@ TEST(Reward, EveryTermStaysInUnitInterval) {
   }
 }
 
+TEST(Reward, VariantsAreNamed) {
+  EXPECT_EQ(ParseRewardVariant("normalised"), RewardVariant::kNormalised);
+  EXPECT_EQ(ParseRewardVariant("paper-literal"), RewardVariant::kPaperLiteral);
+  EXPECT_FALSE(ParseRewardVariant("literal").has_value());
+  EXPECT_EQ(RewardVariantNames(), (std::vector<std::string>{"normalised", "paper-literal"}));
+  EXPECT_EQ(kParams.variant, RewardVariant::kNormalised);
+}
+
+TEST(Reward, PaperLiteralKeepsEachFormulaAsWritten) {
+  RewardParams literal;
+  literal.variant = RewardVariant::kPaperLiteral;
+  // r_g unclipped: 0.5 m of progress earns 0.3 + 2.33 * 0.5, where the default clips it to 1.
+  EXPECT_NEAR(GoalProximityReward(5.0, 4.5, literal), 0.3 + 2.33 * 0.5, 1e-12);
+  EXPECT_EQ(GoalProximityReward(5.0, 5.01, literal), 0.0);
+  // r_p = d_c/3 - |phi_c|/(pi/4) with no +1/2 mapping: d_c = 1.5, phi_c = pi/8 gives 0; unchanged r_s = 1.
+  EXPECT_NEAR(ActionReward({1.5, kPi / 8}, {1.5, kPi / 8}, literal), 0.5 * 0.0 + 0.5 * 1.0, 1e-12);
+  // A short, sharp subgoal: r_p = 0 - 1 = -1 (the default's floor is 0).
+  EXPECT_NEAR(ActionReward({0.0, -kPi / 4}, {0.0, -kPi / 4}, literal), 0.5 * -1.0 + 0.5, 1e-12);
+  // r_s = 1 - ||(3/3, (pi/2)/(pi/4))||_2 = 1 - sqrt(5); r_p = 1 - 1 = 0.
+  EXPECT_NEAR(ActionReward({3.0, kPi / 4}, {0.0, -kPi / 4}, literal), 0.5 * (1.0 - std::sqrt(5.0)), 1e-12);
+  // r_o = h[t] - 0.6 h[t-1]: holding earns zeta h, closing in goes negative, no clip at 1.
+  EXPECT_NEAR(ObstacleReward(0.5, 0.5, literal), 0.2, 1e-12);
+  EXPECT_NEAR(ObstacleReward(0.1, 0.5, literal), -0.2, 1e-12);
+  EXPECT_NEAR(ObstacleReward(0.9, 0.2, literal), 0.78, 1e-12);
+  // Unchanged by the variant: r_theta, r_v, R_F.
+  EXPECT_EQ(HeadingReward(0.3, literal), HeadingReward(0.3, kParams));
+  EXPECT_EQ(VelocityReward(0.7, 0.1, literal), VelocityReward(0.7, 0.1, kParams));
+  EXPECT_EQ(TerminalReward(Outcome::kTimeout, 150, literal), -70.0);
+
+  // The constructed step of WeightedTotalOnAConstructedStep, no obstacle: only r_o changes (h = 1
+  // at both times earns zeta = 0.4 instead of 1).
+  RewardInput input;
+  input.position = {0.2, 0.0};
+  input.velocity = {0.5, 0.1};
+  input.goal = {5.0, 0.0};
+  input.action = input.previous_action = {3.0, 0.0};
+  input.steps = 1;
+  const RewardTerms terms = ComputeReward(input, {}, literal);
+  EXPECT_NEAR(terms.obstacle, 0.4, 1e-12);
+  EXPECT_NEAR(terms.total, 0.2 * 0.766 + 0.1 + 0.25 + 0.2 * 0.65 + 0.25 * 0.4, 1e-12);
+}
+
 }  // namespace
 }  // namespace carrot

@@ -26,7 +26,7 @@ File layout (HDF5, D4RL-style names; N transitions):
   /terminals                  uint8   [N]        success, collision or fall
   /timeouts                   uint8   [N]        time-out at T_max, or the cut at the last transition
   /infos/episode, /infos/step, /infos/scenario   int32 [N]
-Root attributes: format, format_version, carrot_version, created_utc, suite, seed, planner and
+Root attributes: format, format_version, carrot_version, created_utc, suite, seed, planner, reward and
 rrt_* settings, episodes, expert_success_rate, terminal_share, scalar_names, scenario_names,
 complete (= 1, written last). The file is written to a temporary name and renamed when done.
 See docs/dataset.md for an h5py example.)";
@@ -54,6 +54,7 @@ void AddCollectCommand(CLI::App& app) {
   command->add_flag("--json", o->json, "print the collection statistics as JSON on stdout");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   AddRrtOptions(*command, &o->collect.rrt);
+  AddRewardOption(*command, &o->collect.reward.variant, "reward written to /rewards");
   command->callback([o]() {
     auto suite = LoadSuite(o->suite);
     if (!suite.ok()) Fail(suite.status().message());

@@ -123,6 +123,7 @@ void AddRunCommand(CLI::App& app) {
     double push_magnitude = 0.0;
     PerceptionNoise perception;
     int action_latency = 0;
+    RewardVariant reward = RewardVariant::kNormalised;
     double velocity_margin = 0.0;
     double torso_mass_scale = 1.0;
     double floor_friction = 0.0;
@@ -191,6 +192,7 @@ void AddRunCommand(CLI::App& app) {
   command->add_flag("--json", o->json, "print one JSON object on stdout");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   AddRrtOptions(*command, &o->rrt);
+  AddRewardOption(*command, &o->reward, "reward the episodes are scored with");
   command->callback([o]() {
     std::string source = !o->suite.empty() ? o->suite : !o->scenario.empty() ? o->scenario : o->suite_dir;
     if (source.empty()) Fail("run: give --suite, --scenario or --suite-dir");
@@ -222,6 +224,7 @@ void AddRunCommand(CLI::App& app) {
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.episode.perception = o->perception;
     request.episode.action_latency = o->action_latency;
+    request.reward.variant = o->reward;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;
     if (!o->frames.empty() && o->walker != "mujoco") Fail("run: --frames needs --walker mujoco");
 
@@ -233,7 +236,8 @@ void AddRunCommand(CLI::App& app) {
     });
     if (!results.ok()) Fail(results.status().message());
 
-    const Summary summary = Summarise(results.value(), o->planner, source);
+    Summary summary = Summarise(results.value(), o->planner, source);
+    summary.reward = RewardVariantName(o->reward);
     const std::string json = RunJson(summary, results.value());
     if (!o->out.empty()) {
       std::map<std::string, const Scenario*> by_name;

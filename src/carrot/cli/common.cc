@@ -16,6 +16,14 @@ void Fail(const std::string& message) {
   Exit(1);
 }
 
+void AddRewardOption(CLI::App& command, RewardVariant* variant, const std::string& what) {
+  command
+      .add_option_function<std::string>(
+          "--reward", [variant](const std::string& name) { *variant = ParseRewardVariant(name).value(); },
+          what + ": normalised (default; every term in [0, 1]) or paper-literal (docs/reward.md)")
+      ->check(CLI::IsMember(RewardVariantNames()));
+}
+
 void AddRrtOptions(CLI::App& command, RrtParams* rrt) {
   command.add_option("--rrt-algorithm", rrt->algorithm, "expert path planner: rrt, rrtstar or rrtconnect (OMPL)")
       ->check(CLI::IsMember(RrtAlgorithmNames()));

@@ -5,6 +5,7 @@
 
 #include "carrot/body/mujoco_walker.h"
 #include "carrot/planners/rrt_expert.h"
+#include "carrot/rl/reward.h"
 
 namespace carrot::cli {
 
@@ -15,6 +16,9 @@ namespace carrot::cli {
 
 // Options of the RRT-LMPC expert, shared by `run` and `collect`.
 void AddRrtOptions(CLI::App& command, RrtParams* rrt);
+
+// --reward VARIANT (rl/reward.h), shared by `run`, `collect`, `train` and `evaluate`.
+void AddRewardOption(CLI::App& command, RewardVariant* variant, const std::string& what);
 
 // --model and --walker-config of the MuJoCo walker, shared by `run`, `evaluate` and `gait-check`.
 struct WalkerOptions {

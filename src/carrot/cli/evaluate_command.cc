@@ -42,6 +42,7 @@ struct EvaluateOptions {
   uint64_t seed = 1;
   int threads = 0;
   int max_steps = 150;
+  RewardVariant reward = RewardVariant::kNormalised;
   double trace_dt = 0.05;
   bool no_figures = false;
   bool quiet = false;
@@ -119,6 +120,7 @@ nlohmann::json RunSettings(const EvaluateOptions& o, const Evaluation& e) {
                              {"trials", o.trials},
                              {"seed", o.seed},
                              {"max_steps", o.max_steps},
+                             {"reward", RewardVariantName(o.reward)},
                              {"methods", nlohmann::json::object()},
                              {"suites", nlohmann::json::object()}};
   for (const auto& m : e.methods) settings["methods"][m.name] = {{"planner", m.planner}, {"policy", m.policy_path}};
@@ -134,7 +136,7 @@ void RecordRunSettings(const EvaluateOptions& o, const Evaluation& e) {
     const nlohmann::json before = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
     if (before.is_discarded() || !before.is_object()) Fail(path.string() + ": not a JSON object");
     const std::string advice = "; rerun without --resume or use another --out";
-    for (const char* key : {"walker", "model", "walker_config", "trials", "seed", "max_steps"}) {
+    for (const char* key : {"walker", "model", "walker_config", "trials", "seed", "max_steps", "reward"}) {
       if (before.contains(key) && before[key] != settings[key])
         Fail("evaluate --resume: " + path.string() + ": " + key + " was " + before[key].dump() + ", now " +
              settings[key].dump() + advice);
@@ -179,7 +181,8 @@ MethodResult RunOne(const EvaluateOptions& o, const MethodSpec& method, const Ev
   }
   std::vector<std::string> argv = {SelfExecutable(), "run", "--planner", method.planner, "--suite", suite.source,
                                    "--trials", std::to_string(o.trials), "--seed", std::to_string(o.seed),
-                                   "--walker", o.walker, "--max-steps", std::to_string(o.max_steps), "--json"};
+                                   "--walker", o.walker, "--max-steps", std::to_string(o.max_steps),
+                                   "--reward", RewardVariantName(o.reward), "--json"};
   if (!job.traces.empty())
     argv.insert(argv.end(), {"--out", job.traces.string(), "--trace-trials", "1", "--trace-dt", std::to_string(o.trace_dt)});
   if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
@@ -375,6 +378,7 @@ each at several levels (docs/evaluation.md, "Robustness").)");
   command->add_option("--walker", o->walker, "walker: lip (embedded LIP simulator) or mujoco (full-body biped, docs/mujoco.md)");
   AddWalkerOptions(*command, &o->walker_options);
   command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150 = 60 s)")->check(CLI::Range(1, 100000));
+  AddRewardOption(*command, &o->reward, "reward every method is scored with");
   command->add_option("--reference", o->reference, "method the time ratios divide by (default sac-demo)");
   command->add_option("--figure-scenario", o->figure_scenario, "scenario of the path / velocity / turn-rate figure (default: picked)");
   command->add_option("--runs", o->runs, "comma-separated extra training-run folders for the training curves");
@@ -395,6 +399,7 @@ each at several levels (docs/evaluation.md, "Robustness").)");
     evaluation.machine = MachineDescription();
     evaluation.command = command_line;
     evaluation.walker = o->walker;
+    evaluation.reward = RewardVariantName(o->reward);
     RequireMujocoForWalkerOptions("evaluate", o->walker, o->walker_options);
     ResolveWalkerParams(o->walker_options);  // a bad settings file fails here, once
     evaluation.trials = o->trials;

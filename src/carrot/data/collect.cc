@@ -86,6 +86,7 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   a["suite"] = options.suite_name;
   a["seed"] = std::to_string(options.seed);
   a["planner"] = "rrt-lmpc";
+  a["reward"] = RewardVariantName(options.reward.variant);
   a["rrt_algorithm"] = rrt.algorithm;
   a["rrt_iterations"] = std::to_string(rrt.iterations);
   a["rrt_candidates"] = std::to_string(rrt.candidates);

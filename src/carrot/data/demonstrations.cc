@@ -313,4 +313,12 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
   return dataset;
 }
 
+StatusOr<RewardVariant> DemoRewardVariant(const DemoDataset& dataset, const std::filesystem::path& path) {
+  const auto found = dataset.attributes.find("reward");
+  if (found == dataset.attributes.end()) return RewardVariant::kNormalised;
+  if (auto variant = ParseRewardVariant(found->second)) return *variant;
+  return Status::Error(path.string() + ": attribute 'reward' is '" + found->second +
+                       "', not a reward variant (normalised, paper-literal)");
+}
+
 }  // namespace carrot

@@ -61,4 +61,8 @@ Status WriteDemonstrations(const std::filesystem::path& path, const DemoDataset&
 // with a one-line message naming the file and the problem.
 StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path);
 
+// The reward variant the dataset's /rewards were computed with: its attribute 'reward', or
+// normalised for files written before the variants existed. An unknown name is an error naming `path`.
+StatusOr<RewardVariant> DemoRewardVariant(const DemoDataset& dataset, const std::filesystem::path& path);
+
 }  // namespace carrot

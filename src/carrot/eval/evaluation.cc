@@ -218,6 +218,7 @@ std::string EvaluationJson(const Evaluation& e) {
   json["machine"] = e.machine;
   json["command"] = e.command;
   json["walker"] = e.walker;
+  json["reward"] = e.reward;
   json["trials"] = e.trials;
   json["seed"] = e.seed;
   json["reference"] = e.reference;
@@ -270,6 +271,7 @@ std::string EvaluationMarkdown(const Evaluation& e) {
   out << "Measured " << e.date << " on " << e.machine << "; walker `" << e.walker << "`, " << e.trials
       << (e.trials == 1 ? " trial" : " trials") << ", seed " << e.seed << ", wall time "
       << Format("%.0f s", e.wall_s) << ".\n";
+  if (e.reward != "normalised") out << "Rewards are scored with the `" << e.reward << "` variant (docs/reward.md).\n";
   out << "Time ratio: mean of T_method / T_" << e.reference
       << " over the (scenario, trial) pairs both solved (pairs in brackets). Success % is the mean +- std over "
          "trials; reward is the mean accumulated reward per episode +- the std of the trials' means.\n";

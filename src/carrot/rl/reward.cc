@@ -6,6 +6,21 @@
 
 namespace carrot {
 
+const char* RewardVariantName(RewardVariant variant) {
+  return variant == RewardVariant::kPaperLiteral ? "paper-literal" : "normalised";
+}
+
+std::optional<RewardVariant> ParseRewardVariant(const std::string& name) {
+  for (RewardVariant v : {RewardVariant::kNormalised, RewardVariant::kPaperLiteral}) {
+    if (name == RewardVariantName(v)) return v;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> RewardVariantNames() {
+  return {RewardVariantName(RewardVariant::kNormalised), RewardVariantName(RewardVariant::kPaperLiteral)};
+}
+
 Eigen::Vector2d NormaliseAction(const SubgoalAction& action, const RewardParams& params) {
   return {2.0 * action.distance / params.max_subgoal_distance - 1.0, action.direction / params.max_subgoal_direction};
 }
@@ -13,7 +28,8 @@ Eigen::Vector2d NormaliseAction(const SubgoalAction& action, const RewardParams&
 double GoalProximityReward(double previous_goal_distance, double goal_distance, const RewardParams& params) {
   const double progress = previous_goal_distance - goal_distance;  // dd_g (eq. reward_goal)
   if (progress < 0.0) return 0.0;
-  return std::min(1.0, params.goal_base + params.goal_gain * progress);
+  const double reward = params.goal_base + params.goal_gain * progress;
+  return params.variant == RewardVariant::kPaperLiteral ? reward : std::min(1.0, reward);
 }
 
 double HeadingReward(double heading_error, const RewardParams& params) {
@@ -25,6 +41,11 @@ double HeadingReward(double heading_error, const RewardParams& params) {
 double ActionReward(const SubgoalAction& action, const SubgoalAction& previous_action, const RewardParams& params) {
   const double distance_norm = std::clamp(action.distance / params.max_subgoal_distance, 0.0, 1.0);
   const double direction_norm = std::clamp(std::abs(action.direction) / params.max_subgoal_direction, 0.0, 1.0);
+  if (params.variant == RewardVariant::kPaperLiteral) {
+    const Eigen::Vector2d change((action.distance - previous_action.distance) / params.max_subgoal_distance,
+                                 (action.direction - previous_action.direction) / params.max_subgoal_direction);
+    return params.action_mix * (distance_norm - direction_norm) + (1.0 - params.action_mix) * (1.0 - change.norm());
+  }
   const double progress_part = 0.5 * (distance_norm - direction_norm + 1.0);  // r_p in [0, 1]
   const Eigen::Vector2d change = NormaliseAction(action, params) - NormaliseAction(previous_action, params);
   const double smooth_part = std::clamp(1.0 - 0.5 * change.cwiseAbs().mean(), 0.0, 1.0);  // r_s in [0, 1]
@@ -46,6 +67,7 @@ double NormalisedBarrier(const Eigen::Vector2d& normal, const Eigen::Vector2d& b
 
 double ObstacleReward(double barrier_now, double barrier_previous, const RewardParams& params) {
   const double condition = barrier_now + (params.barrier_zeta - 1.0) * barrier_previous;  // (eq. reward_cbf)
+  if (params.variant == RewardVariant::kPaperLiteral) return condition;
   return std::clamp(condition / params.barrier_zeta, 0.0, 1.0);
 }
 

@@ -5,6 +5,8 @@
 // written next to each function and in docs/reward.md.
 #include <Eigen/Core>
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "carrot/core/angles.h"
@@ -13,7 +15,20 @@
 
 namespace carrot {
 
+// The named reward variants (docs/reward.md, `--reward`). Both keep every formula of SPEC 8.
+//   kNormalised (default, "normalised"): our normalisations bring each term into [0, 1].
+//   kPaperLiteral ("paper-literal"): each term exactly as the paper writes it, normalising only
+//     what the formula cannot do without (h, and the actions by their bounds):
+//     r_g = b_g + a_g dd_g unclipped; r_p = d_c/3 - |phi_c|/(pi/4) in [-1, 1];
+//     r_s = 1 - ||a[t] - a[t-1]||_2 on (d_c/3, phi_c/(pi/4)); r_o = h[t] + (zeta - 1) h[t-1] unclipped.
+enum class RewardVariant { kNormalised, kPaperLiteral };
+
+const char* RewardVariantName(RewardVariant variant);
+std::optional<RewardVariant> ParseRewardVariant(const std::string& name);
+std::vector<std::string> RewardVariantNames();
+
 struct RewardParams {
+  RewardVariant variant = RewardVariant::kNormalised;
   double weight_goal = 0.2;        // w_g
   double weight_heading = 0.1;     // w_theta
   double weight_action = 0.25;     // w_a
@@ -50,7 +65,8 @@ struct SubgoalAction {
 // Maps an action to [-1, 1]^2: d_n = 2 d_c / 3 - 1, phi_n = phi_c / (pi / 4).
 Eigen::Vector2d NormaliseAction(const SubgoalAction& action, const RewardParams& params);
 
-// r_g = b_g + a_g dd_g when dd_g = d_prev - d >= 0, else 0; clipped to 1 (reached at dd_g = 0.3 m).
+// r_g = b_g + a_g dd_g when dd_g = d_prev - d >= 0, else 0; clipped to 1 (reached at dd_g = 0.3 m)
+// unless the variant is paper-literal.
 double GoalProximityReward(double previous_goal_distance, double goal_distance, const RewardParams& params);
 
 // r_theta = 1 - a_theta |dtheta_g|^3 when |dtheta_g| <= pi/6, else 0 (range [0.80, 1] inside the window).
@@ -60,6 +76,7 @@ double HeadingReward(double heading_error, const RewardParams& params);
 //   r_p = (||d_c||_d - ||phi_c||_phi + 1) / 2, ||d_c||_d = d_c / 3, ||phi_c||_phi = |phi_c| / (pi/4)
 //   (the paper's difference mapped from [-1, 1] to [0, 1]);
 //   r_s = 1 - mean(|a_n[t] - a_n[t-1]|) / 2 over the two normalised components.
+// Paper-literal: r_p = ||d_c||_d - ||phi_c||_phi, r_s = 1 - ||(dd_c / 3, dphi_c / (pi/4))||_2.
 double ActionReward(const SubgoalAction& action, const SubgoalAction& previous_action, const RewardParams& params);
 
 // r_v = q_v / (1 + exp(-a_v (v_x - b_v))) + (1 - q_v) [|v_y| <= 0.4], robot-frame velocities.
@@ -71,6 +88,7 @@ double NormalisedBarrier(const Eigen::Vector2d& normal, const Eigen::Vector2d& b
 
 // r_o = clip((h[t] + (zeta - 1) h[t-1]) / zeta, 0, 1): 1 while the normalised clearance holds or
 // grows, falling to 0 when the robot closes in on the obstacle at rate zeta or faster.
+// Paper-literal: h[t] + (zeta - 1) h[t-1] as it is (holding a distance earns zeta h).
 double ObstacleReward(double barrier_now, double barrier_previous, const RewardParams& params);
 
 // R_F for an outcome reached after `steps` steps (0 while running).

@@ -77,6 +77,8 @@ std::string TrainOptions::ToJson() const {
   json["updates_per_step"] = updates_per_step;
   json["random_steps"] = random_steps;
   json["max_steps"] = max_steps;
+  // Absent for the default, so checkpoints from before the variants resume.
+  if (reward != RewardVariant::kNormalised) json["reward"] = RewardVariantName(reward);
   if (algo == "cql") json["updates_per_episode"] = updates_per_episode;  // absent for SAC: old checkpoints resume
   if (algo == "ppo") {
     json["ppo"] = nlohmann::json::parse(ppo.ToJson());
@@ -122,6 +124,13 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     if (!read.ok()) return read.status();
     demos = std::make_unique<DemoDataset>(std::move(read).value());
     if (demos->size() == 0) return Status::Error(options.demos.string() + ": no transitions");
+    auto demo_reward = DemoRewardVariant(*demos, options.demos);
+    if (!demo_reward.ok()) return demo_reward.status();
+    if (demo_reward.value() != options.reward) {
+      return Status::Error(options.demos.string() + ": its rewards are '" + RewardVariantName(demo_reward.value()) +
+                           "' and this run's are '" + RewardVariantName(options.reward) +
+                           "': collect them again with carrot collect --reward " + RewardVariantName(options.reward));
+    }
   }
 
   if (options.asynchronous && (offline || options.algo == "ppo")) {
@@ -155,7 +164,9 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   LipWalker walker;
   EpisodeParams episode_params;
   episode_params.max_steps = options.max_steps;
-  NavigationEnv env(lmpc, walker, episode_params);
+  RewardParams reward_params;
+  reward_params.variant = options.reward;
+  NavigationEnv env(lmpc, walker, episode_params, reward_params);
 
   const auto started = Clock::now();
   const int64_t first_episode = state.episode;
@@ -170,6 +181,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     meta["env_steps"] = state.env_steps;
     meta["updates"] = state.updates;
     meta["seed"] = options.seed;
+    meta["reward"] = RewardVariantName(options.reward);
     meta["carrot_version"] = kVersion;
     return learn::WritePolicyFile(options.out / "policy.pt", agent, meta.dump());
   };
