@@ -279,7 +279,8 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
       ++result_.fallback_steps;
     }
     if (episode_.record_trace) {
-      SolveRecord record{step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints, {}, {}};
+      SolveRecord record{step, now.time, plan.solve_time_us, plan.status, plan.obstacle_constraints,
+                         plan.relaxed_obstacles, {}, {}};
       if (IsUsable(plan.status)) record.footsteps.assign(walked.footsteps.begin(), walked.footsteps.begin() + plan.horizon);
       controller_.LastHalfPlanes(&record.half_planes);
       if (mislocalised) {

@@ -121,6 +121,7 @@ struct SolveRecord {
   double solve_us = 0.0;   // wall time, microseconds
   FootstepStatus status = FootstepStatus::kOptimal;
   int obstacle_constraints = 0;
+  int relaxed_obstacles = 0;               // of them, those whose CBF rows used slack
   std::vector<Eigen::Vector2d> footsteps;  // the plan over the horizon (empty when not usable)
   std::vector<CbfHalfPlane> half_planes;   // the obstacle constraints of this solve
 };

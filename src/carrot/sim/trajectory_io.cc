@@ -86,6 +86,7 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
   solves["solve_us"] = nlohmann::json::array();
   solves["status"] = nlohmann::json::array();
   solves["obstacles"] = nlohmann::json::array();
+  solves["relaxed_obstacles"] = nlohmann::json::array();
   solves["footsteps"] = nlohmann::json::array();
   solves["half_planes"] = nlohmann::json::array();
   for (const auto& s : result.trace.solves) {
@@ -94,6 +95,7 @@ std::string EpisodeTraceJson(const EpisodeResult& result, const Scenario& scenar
     solves["solve_us"].push_back(s.solve_us);
     solves["status"].push_back(FootstepStatusName(s.status));
     solves["obstacles"].push_back(s.obstacle_constraints);
+    solves["relaxed_obstacles"].push_back(s.relaxed_obstacles);
     nlohmann::json footsteps = nlohmann::json::array();
     for (const auto& f : s.footsteps) footsteps.push_back({Rounded(f.x()), Rounded(f.y())});
     solves["footsteps"].push_back(std::move(footsteps));
