@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "carrot/core/version.h"
+#include "carrot/rl/reward.h"
 #include "carrot/eval/run_json.h"
 #include "carrot/planners/planner_names.h"
 
@@ -105,8 +106,9 @@ std::string Ms(const MeanStd& us, int calls) {
 // Why one method scores more than another on a suite (EpisodeDiagnostics, metrics.h).
 std::string DiagnosticsTable(const Evaluation& e, const std::string& suite) {
   std::ostringstream out;
-  out << "Per step: the mean of each reward term (each in [0, 1]) and of w . terms; per episode: R_F and the "
-         "discounted return at gamma "
+  const bool unit = e.reward == RewardVariantName(RewardVariant::kNormalised);
+  out << "Per step: the mean of each reward term (" << (unit ? "each in [0, 1]" : "the `" + e.reward + "` variant")
+      << ") and of w . terms; per episode: R_F and the discounted return at gamma "
       << Format("%.2f", EpisodeParams{}.discount)
       << "; path / straight line over successful episodes; steering as the mean change between consecutive steps.\n\n";
   out << "| method | r_g | r_theta | r_a | r_v | r_o | step reward | R_F | discounted return | path / straight line | "

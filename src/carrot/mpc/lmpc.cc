@@ -222,7 +222,7 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
   for (int k = 0; k < steps; ++k) plan->turn_rates[k] = turn_rates[k];
 }
 
-void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep,
+void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, const QpProblem& problem,
                             Eigen::VectorXd* z) const {
   // Footsteps from the LIP step map solved for a target end-of-step velocity that lies inside
   // the velocity box: v_{k+1} = beta S (p_k - f_k) + C v_k  =>  f_k = p_k + (C v_k - v*) / (beta S).
@@ -251,7 +251,7 @@ void Lmpc::RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan
     z->segment<2>(2 * k) = foot;
     state = lip_.Evolve(state, foot, lip_.step_duration());
   }
-  FitSlacks(problem_, z);
+  FitSlacks(problem, z);
 }
 
 void Lmpc::FitSlacks(const QpProblem& problem, Eigen::VectorXd* z) const {
@@ -308,16 +308,16 @@ void Lmpc::SolveWithMargin(const FootstepInput& input, double velocity_margin) {
   // within a step, the previous answer; at a new step, the previous answer shifted by one
   // footstep with a kinematically consistent last footstep; else a feasible-by-construction rollout.
   if (!has_solution_) {
-    RolloutWarmStart(input, plan, 0, &solution_);
+    RolloutWarmStart(input, plan, 0, problem_, &solution_);
   } else {
     if (input.stance != last_stance_) {
       for (int k = 0; k + 1 < params_.horizon; ++k) solution_.segment<2>(2 * k) = solution_.segment<2>(2 * k + 2);
-      RolloutWarmStart(input, plan, params_.horizon - 1, &solution_);
+      RolloutWarmStart(input, plan, params_.horizon - 1, problem_, &solution_);
     }
     const double violation = problem_.MaxViolation(solution_);
     if (violation > params_.feasibility_tolerance) {
       rollout_ = solution_;
-      RolloutWarmStart(input, plan, 0, &rollout_);
+      RolloutWarmStart(input, plan, 0, problem_, &rollout_);
       if (problem_.MaxViolation(rollout_) < violation) solution_.swap(rollout_);
     }
   }
@@ -343,9 +343,12 @@ void Lmpc::SolvePerObstacle(const FootstepInput& input, double velocity_margin, 
   // From the shared answer's footsteps, each slack the least its rows need: a feasible start.
   // Should ALGLIB still find no answer there, once more from the rollout (feasible by construction).
   for (int attempt = 0; attempt < 2; ++attempt) {
-    relaxed_solution_ = solution_.head(2 * params_.horizon);
-    if (attempt == 1) RolloutWarmStart(input, relaxed, 0, &relaxed_solution_);
-    FitSlacks(relaxed_problem_, &relaxed_solution_);
+    if (attempt == 0) {
+      relaxed_solution_ = solution_.head(2 * params_.horizon);
+      FitSlacks(relaxed_problem_, &relaxed_solution_);
+    } else {
+      RolloutWarmStart(input, relaxed, 0, relaxed_problem_, &relaxed_solution_);
+    }
     const QpResult result = relaxed_solver_->Solve(relaxed_problem_, /*warm_start=*/true, &relaxed_solution_);
     Evaluate(relaxed_problem_, relaxed_solution_, &relaxed);
     relaxed.status = Classify(result, relaxed_problem_, relaxed_solution_, relaxed);

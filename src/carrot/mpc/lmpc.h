@@ -83,8 +83,10 @@ class Lmpc final : public FootstepController {
   // The per-obstacle re-solve of a plan that needed slack (see .cc); `plan` stays as it was when
   // it finds no answer.
   void SolvePerObstacle(const FootstepInput& input, double velocity_margin, FootstepPlan* plan);
-  // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc).
-  void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, Eigen::VectorXd* z) const;
+  // Fills footsteps `keep`.. of z from a kinematically consistent rollout (see .cc) and fits
+  // the slacks of `problem` to them.
+  void RolloutWarmStart(const FootstepInput& input, const FootstepPlan& plan, int keep, const QpProblem& problem,
+                        Eigen::VectorXd* z) const;
   // Fills predicted states, slack and hard-constraint violation of a candidate z of `problem`.
   void Evaluate(const QpProblem& problem, const Eigen::VectorXd& z, FootstepPlan* plan) const;
   // The status of an answer of `problem` that `solver` returned as `result`.
