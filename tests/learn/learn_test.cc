@@ -619,7 +619,7 @@ TEST(Training, OfflineCqlLearnsOnlyFromTheDemonstrationsAndResumes) {
   // The demonstrations' rewards must be the run's: a paper-literal run refuses the normalised file
   // and takes a paper-literal one, and its config says so.
   train::TrainOptions literal = options(TempFolder("cql-literal-refused"));
-  literal.reward = RewardVariant::kPaperLiteral;
+  literal.reward.variant = RewardVariant::kPaperLiteral;
   const Status refused = train::Train(literal);
   EXPECT_NE(refused.message().find("collect them again with carrot collect --reward paper-literal"), std::string::npos)
       << refused.message();

@@ -237,7 +237,7 @@ void AddRunCommand(CLI::App& app) {
     if (!results.ok()) Fail(results.status().message());
 
     Summary summary = Summarise(results.value(), o->planner, source);
-    summary.reward = RewardVariantName(o->reward);
+    summary.reward = o->reward;
     const std::string json = RunJson(summary, results.value());
     if (!o->out.empty()) {
       std::map<std::string, const Scenario*> by_name;

@@ -399,7 +399,7 @@ each at several levels (docs/evaluation.md, "Robustness").)");
     evaluation.machine = MachineDescription();
     evaluation.command = command_line;
     evaluation.walker = o->walker;
-    evaluation.reward = RewardVariantName(o->reward);
+    evaluation.reward = o->reward;
     RequireMujocoForWalkerOptions("evaluate", o->walker, o->walker_options);
     ResolveWalkerParams(o->walker_options);  // a bad settings file fails here, once
     evaluation.trials = o->trials;

@@ -79,7 +79,7 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "networks' scalar inputs: 2 (default: 14 scalars) or 3 (adds the progress memory and the steps "
                       "walked: 17; docs/mdp.md)")
       ->check(CLI::IsMember({2, 3}));
-  AddRewardOption(*command, &o->reward, "reward of the env; --demos must be collected with the same");
+  AddRewardOption(*command, &o->reward.variant, "reward of the env; --demos must be collected with the same");
   command->add_flag("--quiet", o->quiet, "no progress lines");
   auto max_alpha = std::make_shared<double>(0.1);
   command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 0.1, its start; 0: none)")

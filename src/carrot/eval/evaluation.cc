@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "carrot/core/version.h"
-#include "carrot/rl/reward.h"
 #include "carrot/eval/run_json.h"
 #include "carrot/planners/planner_names.h"
+#include "carrot/rl/reward.h"
 
 namespace carrot {
 namespace {
@@ -106,8 +106,9 @@ std::string Ms(const MeanStd& us, int calls) {
 // Why one method scores more than another on a suite (EpisodeDiagnostics, metrics.h).
 std::string DiagnosticsTable(const Evaluation& e, const std::string& suite) {
   std::ostringstream out;
-  const bool unit = e.reward == RewardVariantName(RewardVariant::kNormalised);
-  out << "Per step: the mean of each reward term (" << (unit ? "each in [0, 1]" : "the `" + e.reward + "` variant")
+  const bool unit = e.reward == RewardVariant::kNormalised;
+  out << "Per step: the mean of each reward term ("
+      << (unit ? std::string("each in [0, 1]") : "the `" + std::string(RewardVariantName(e.reward)) + "` variant")
       << ") and of w . terms; per episode: R_F and the discounted return at gamma "
       << Format("%.2f", EpisodeParams{}.discount)
       << "; path / straight line over successful episodes; steering as the mean change between consecutive steps.\n\n";
@@ -220,7 +221,7 @@ std::string EvaluationJson(const Evaluation& e) {
   json["machine"] = e.machine;
   json["command"] = e.command;
   json["walker"] = e.walker;
-  json["reward"] = e.reward;
+  json["reward"] = RewardVariantName(e.reward);
   json["trials"] = e.trials;
   json["seed"] = e.seed;
   json["reference"] = e.reference;
@@ -273,7 +274,8 @@ std::string EvaluationMarkdown(const Evaluation& e) {
   out << "Measured " << e.date << " on " << e.machine << "; walker `" << e.walker << "`, " << e.trials
       << (e.trials == 1 ? " trial" : " trials") << ", seed " << e.seed << ", wall time "
       << Format("%.0f s", e.wall_s) << ".\n";
-  if (e.reward != "normalised") out << "Rewards are scored with the `" << e.reward << "` variant (docs/reward.md).\n";
+  if (e.reward != RewardVariant::kNormalised)
+    out << "Rewards are scored with the `" << RewardVariantName(e.reward) << "` variant (docs/reward.md).\n";
   out << "Time ratio: mean of T_method / T_" << e.reference
       << " over the (scenario, trial) pairs both solved (pairs in brackets). Success % is the mean +- std over "
          "trials; reward is the mean accumulated reward per episode +- the std of the trials' means.\n";

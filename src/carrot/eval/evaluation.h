@@ -58,7 +58,7 @@ struct Evaluation {
   std::string date;
   std::string machine;
   std::string walker = "lip";
-  std::string reward = "normalised";   // the reward variant every method is scored with
+  RewardVariant reward = RewardVariant::kNormalised;  // the variant every method is scored with
   std::string reference = "sac-demo";  // time ratios are T_method / T_reference
   std::string command;
   std::string figure_scenario;         // empty: the plotting script picks one

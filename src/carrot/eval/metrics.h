@@ -19,7 +19,7 @@ MeanStd MeanStdFromSums(double sum, double squares, int count);
 struct Summary {
   std::string planner;
   std::string suite;
-  std::string reward = "normalised";  // the reward variant the episodes were scored with (rl/reward.h)
+  RewardVariant reward = RewardVariant::kNormalised;  // the variant the episodes were scored with
   int trials = 0;
   int episodes = 0;
   MeanStd success_rate;        // fraction 0..1, mean and std over trials

@@ -59,7 +59,7 @@ std::string RunJson(const Summary& s, const std::vector<EpisodeResult>& episodes
   nlohmann::json json;
   json["planner"] = s.planner;
   json["suite"] = s.suite;
-  json["reward"] = s.reward;
+  json["reward"] = RewardVariantName(s.reward);
   json["trials"] = s.trials;
   json["success_rate"] = s.success_rate.mean;
   json["success_rate_std"] = s.success_rate.std;

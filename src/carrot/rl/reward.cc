@@ -10,15 +10,21 @@ const char* RewardVariantName(RewardVariant variant) {
   return variant == RewardVariant::kPaperLiteral ? "paper-literal" : "normalised";
 }
 
+namespace {
+constexpr RewardVariant kRewardVariants[] = {RewardVariant::kNormalised, RewardVariant::kPaperLiteral};
+}  // namespace
+
 std::optional<RewardVariant> ParseRewardVariant(const std::string& name) {
-  for (RewardVariant v : {RewardVariant::kNormalised, RewardVariant::kPaperLiteral}) {
+  for (RewardVariant v : kRewardVariants) {
     if (name == RewardVariantName(v)) return v;
   }
   return std::nullopt;
 }
 
 std::vector<std::string> RewardVariantNames() {
-  return {RewardVariantName(RewardVariant::kNormalised), RewardVariantName(RewardVariant::kPaperLiteral)};
+  std::vector<std::string> names;
+  for (RewardVariant v : kRewardVariants) names.push_back(RewardVariantName(v));
+  return names;
 }
 
 Eigen::Vector2d NormaliseAction(const SubgoalAction& action, const RewardParams& params) {

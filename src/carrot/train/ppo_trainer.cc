@@ -101,10 +101,8 @@ Status TrainPpo(const TrainOptions& options, const std::vector<Scenario>& scenar
   EpisodeParams episode_params;
   episode_params.max_steps = options.max_steps;
   // One thread: the envs step in order, so a run does not depend on the machine.
-  RewardParams reward_params;
-  reward_params.variant = options.reward;
   EnvBatch batch(ppo.envs, [] { return EnvParts{std::make_unique<Lmpc>(), std::make_unique<LipWalker>()}; }, 1,
-                 episode_params, reward_params);
+                 episode_params, options.reward);
   const int envs = batch.size();
 
   const auto started_at = Clock::now();

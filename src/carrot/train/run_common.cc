@@ -62,7 +62,7 @@ Status WriteRunConfig(const TrainOptions& options, const std::string& config) {
   full["demos_path"] = options.demos.string();
   full["checkpoint_every"] = options.checkpoint_every;
   full["threads"] = options.threads;
-  full["reward"] = RewardVariantName(options.reward);
+  full["reward"] = RewardVariantName(options.reward.variant);
   if (options.algo != "ppo") {
     full["asynchronous"] = options.asynchronous;
     if (options.asynchronous) full["max_policy_lag"] = options.max_policy_lag;

@@ -78,7 +78,7 @@ std::string TrainOptions::ToJson() const {
   json["random_steps"] = random_steps;
   json["max_steps"] = max_steps;
   // Absent for the default, so checkpoints from before the variants resume.
-  if (reward != RewardVariant::kNormalised) json["reward"] = RewardVariantName(reward);
+  if (reward.variant != RewardVariant::kNormalised) json["reward"] = RewardVariantName(reward.variant);
   if (algo == "cql") json["updates_per_episode"] = updates_per_episode;  // absent for SAC: old checkpoints resume
   if (algo == "ppo") {
     json["ppo"] = nlohmann::json::parse(ppo.ToJson());
@@ -126,10 +126,10 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     if (demos->size() == 0) return Status::Error(options.demos.string() + ": no transitions");
     auto demo_reward = DemoRewardVariant(*demos, options.demos);
     if (!demo_reward.ok()) return demo_reward.status();
-    if (demo_reward.value() != options.reward) {
+    if (demo_reward.value() != options.reward.variant) {
+      const char* run = RewardVariantName(options.reward.variant);
       return Status::Error(options.demos.string() + ": its rewards are '" + RewardVariantName(demo_reward.value()) +
-                           "' and this run's are '" + RewardVariantName(options.reward) +
-                           "': collect them again with carrot collect --reward " + RewardVariantName(options.reward));
+                           "' and this run's are '" + run + "': collect them again with carrot collect --reward " + run);
     }
   }
 
@@ -164,9 +164,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   LipWalker walker;
   EpisodeParams episode_params;
   episode_params.max_steps = options.max_steps;
-  RewardParams reward_params;
-  reward_params.variant = options.reward;
-  NavigationEnv env(lmpc, walker, episode_params, reward_params);
+  NavigationEnv env(lmpc, walker, episode_params, options.reward);
 
   const auto started = Clock::now();
   const int64_t first_episode = state.episode;
@@ -181,7 +179,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     meta["env_steps"] = state.env_steps;
     meta["updates"] = state.updates;
     meta["seed"] = options.seed;
-    meta["reward"] = RewardVariantName(options.reward);
+    meta["reward"] = RewardVariantName(options.reward.variant);
     meta["carrot_version"] = kVersion;
     return learn::WritePolicyFile(options.out / "policy.pt", agent, meta.dump());
   };

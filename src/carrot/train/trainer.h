@@ -43,7 +43,7 @@ struct TrainOptions {
   int checkpoint_every = 100;           // episodes
   int log_every_updates = 100;
   int max_steps = 150;                  // T_max
-  RewardVariant reward = RewardVariant::kNormalised;  // the env's reward; demonstrations must match
+  RewardParams reward;                  // the env's reward (its variant: --reward); demonstrations must match
   int threads = 1;                      // LibTorch intra-op threads (1 is fastest for these sizes)
   int stop_after = 0;                   // > 0: checkpoint and return after this many episodes in this call
   // sac-demo / sac: the env and the learner on two threads (async_learner.h). Not repeatable;
