@@ -82,6 +82,22 @@ TEST(Cli, BenchTrainReportsEveryUpdatePathSideBySide) {
   EXPECT_GT(json["train_ppo_update_ms"]["fast"].get<double>(), 0.0);
 }
 
+TEST(Cli, TrainTakesTheDiscountAndEntropyTarget) {
+  const auto out = std::filesystem::path(testing::TempDir()) / "train-gamma";
+  std::filesystem::remove_all(out);
+  const std::string run = "train --algo sac --max-steps 3 --random-steps 4 --quiet --out " + out.string();
+  ASSERT_EQ(RunCarrot(run + " --episodes 2 --gamma 0.98 --target-entropy -1.5", true).exit_code, 0);
+  std::ifstream file(out / "config.json");
+  const nlohmann::json config = nlohmann::json::parse(file);
+  EXPECT_DOUBLE_EQ(config["sac"]["gamma"].get<double>(), 0.98);
+  EXPECT_DOUBLE_EQ(config["sac"]["target_entropy"].get<double>(), -1.5);
+  // Resuming under another discount is refused, naming the setting.
+  const CommandResult resumed = RunCarrot(run + " --episodes 3 --resume --gamma 0.99", true);
+  EXPECT_NE(resumed.exit_code, 0);
+  EXPECT_NE(resumed.output.find("gamma"), std::string::npos) << resumed.output;
+  EXPECT_NE(RunCarrot(run + " --gamma 1.5", true).exit_code, 0);
+}
+
 TEST(Cli, UnknownPlannerAndMissingSuiteFail) {
   EXPECT_NE(RunCarrot("run --planner teleport --suite train", true).exit_code, 0);
   EXPECT_NE(RunCarrot("run --planner lmpc --suite no/such/folder", true).exit_code, 0);

@@ -41,6 +41,12 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--updates-per-step", o->updates_per_step, "gradient updates per env step (default 0.25)")
       ->check(CLI::Range(0.0, 64.0));
+  auto gamma = std::make_shared<double>(-1.0);
+  command->add_option("--gamma", *gamma, "discount of the critics' targets and of PPO's returns (default 0.99, SPEC 10)")
+      ->check(CLI::Range(0.5, 0.9999));
+  command->add_option("--target-entropy", o->sac.target_entropy,
+                      "sac/cql: entropy target of the learned temperature (default -0.5, SPEC 10)")
+      ->check(CLI::Range(-10.0, 2.0));
   command->add_option("--random-steps", *random_steps, "uniform random actions first (default 0 with demos, 2000 without)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--replay", o->replay_capacity, "replay buffer capacity (default 100000)")->check(CLI::Range(64, 100000000));
@@ -84,7 +90,8 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto max_alpha = std::make_shared<double>(0.1);
   command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 0.1, its start; 0: none)")
       ->check(CLI::NonNegativeNumber);
-  command->callback([o, random_steps, cql_weight, max_alpha, observation_version]() {
+  command->callback([o, random_steps, gamma, cql_weight, max_alpha, observation_version]() {
+    if (*gamma > 0.0) o->sac.gamma = o->ppo.gamma = *gamma;
     o->sac.network.scalar_inputs = o->ppo.network.scalar_inputs = ObservationScalarCount(*observation_version);
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
     if (o->algo == "cql") {
