@@ -33,7 +33,7 @@ EnvConfig ConfigFrom(const py::object& source, const std::string& walker, const 
     else if (key == "reward") {
       const auto name = value.cast<std::string>();
       const auto variant = ParseRewardVariant(name);
-      if (!variant) throw py::value_error("reward '" + name + "' is not a variant (normalised, paper-literal)");
+      if (!variant) throw py::value_error("reward '" + name + "' is not a variant (" + RewardVariantList() + ")");
       config.reward.variant = *variant;
     } else
       throw py::type_error("unknown option '" + key +

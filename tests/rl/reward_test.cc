@@ -114,6 +114,7 @@ TEST(Reward, VariantsAreNamed) {
   EXPECT_EQ(ParseRewardVariant("paper-literal"), RewardVariant::kPaperLiteral);
   EXPECT_FALSE(ParseRewardVariant("literal").has_value());
   EXPECT_EQ(RewardVariantNames(), (std::vector<std::string>{"normalised", "paper-literal"}));
+  EXPECT_EQ(RewardVariantList(), "normalised, paper-literal");
   EXPECT_EQ(kParams.variant, RewardVariant::kNormalised);
 }
 

@@ -318,7 +318,7 @@ StatusOr<RewardVariant> DemoRewardVariant(const DemoDataset& dataset, const std:
   if (found == dataset.attributes.end()) return RewardVariant::kNormalised;
   if (auto variant = ParseRewardVariant(found->second)) return *variant;
   return Status::Error(path.string() + ": attribute 'reward' is '" + found->second +
-                       "', not a reward variant (normalised, paper-literal)");
+                       "', not a reward variant (" + RewardVariantList() + ")");
 }
 
 }  // namespace carrot

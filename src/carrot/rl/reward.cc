@@ -27,6 +27,12 @@ std::vector<std::string> RewardVariantNames() {
   return names;
 }
 
+std::string RewardVariantList() {
+  std::string list;
+  for (const std::string& name : RewardVariantNames()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 Eigen::Vector2d NormaliseAction(const SubgoalAction& action, const RewardParams& params) {
   return {2.0 * action.distance / params.max_subgoal_distance - 1.0, action.direction / params.max_subgoal_direction};
 }

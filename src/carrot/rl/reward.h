@@ -26,6 +26,8 @@ enum class RewardVariant { kNormalised, kPaperLiteral };
 const char* RewardVariantName(RewardVariant variant);
 std::optional<RewardVariant> ParseRewardVariant(const std::string& name);
 std::vector<std::string> RewardVariantNames();
+// "normalised, paper-literal": the names for an error message.
+std::string RewardVariantList();
 
 struct RewardParams {
   RewardVariant variant = RewardVariant::kNormalised;
