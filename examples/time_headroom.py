@@ -25,6 +25,11 @@ def episodes(planner, suite, policy, threads):
     return {e["scenario"]: e for e in result["episodes"]}
 
 
+def without_obstacles(suite):
+    """The same scenarios (start, heading, goal) with every obstacle removed."""
+    return [dict(s, obstacles=[]) for s in suite]
+
+
 def walk_changed(policy, suite, set_distance, drop_small_turns):
     """Steps of each scenario (None where it failed) with the policy's commands changed."""
     env = carrot.NavigationEnv(suite=suite, walker="lip", seed=1)
@@ -51,18 +56,18 @@ def main():
     parser.add_argument("--policy", default="sac-demo", help="committed policy name or policy file")
     parser.add_argument("--threads", type=int, default=0, help="worker threads of each run (0: all cores)")
     args = parser.parse_args()
-    policy_file = carrot.load_policy(args.policy).path
+    policy = carrot.load_policy(args.policy)
     methods = ("rrt-lmpc", "lmpc", "policy")
     print("| suite | method | free: success | free: steps / fastest free | with obstacles: success | "
           "with obstacles: steps / fastest free, mean (median) |")
     print("|---|---|---|---|---|---|")
     for name in args.suites.split(","):
         real = carrot.load_suite(name)
-        free = [dict(s, obstacles=[]) for s in real]
+        free = without_obstacles(real)
         runs = {}
         for method in methods:
-            policy = policy_file if method == "policy" else None
-            runs[method] = (episodes(method, free, policy, args.threads), episodes(method, real, policy, args.threads))
+            file = policy.path if method == "policy" else None
+            runs[method] = (episodes(method, free, file, args.threads), episodes(method, real, file, args.threads))
         ok = lambda e: e["outcome"] == "success"
         fastest = {s["name"]: min(runs[m][0][s["name"]]["steps"] for m in methods if ok(runs[m][0][s["name"]]))
                    for s in real}
@@ -76,10 +81,9 @@ def main():
     print()
     print("| suite | obstacles | policy as trained: mean steps | d_c = 3 | small turns dropped | both | pairs |")
     print("|---|---|---|---|---|---|---|")
-    policy = carrot.load_policy(args.policy)
     for name in args.suites.split(","):
         real = carrot.load_suite(name)
-        for label, suite in (("none", [dict(s, obstacles=[]) for s in real]), ("as drawn", real)):
+        for label, suite in (("none", without_obstacles(real)), ("as drawn", real)):
             variants = [walk_changed(policy, suite, d, t) for d, t in ((False, False), (True, False), (False, True), (True, True))]
             pairs = [k for k in variants[0] if all(v[k] is not None for v in variants)]
             means = [statistics.mean(v[k] for k in pairs) for v in variants]

@@ -41,8 +41,7 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--updates-per-step", o->updates_per_step, "gradient updates per env step (default 0.25)")
       ->check(CLI::Range(0.0, 64.0));
-  auto gamma = std::make_shared<double>(-1.0);
-  command->add_option("--gamma", *gamma, "discount of the critics' targets and of PPO's returns (default 0.99, SPEC 10)")
+  command->add_option("--gamma", o->sac.gamma, "discount of the critics' targets and of PPO's returns (default 0.99, SPEC 10)")
       ->check(CLI::Range(0.5, 0.9999));
   command->add_option("--target-entropy", o->sac.target_entropy,
                       "sac/cql: entropy target of the learned temperature (default -0.5, SPEC 10)")
@@ -90,8 +89,8 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto max_alpha = std::make_shared<double>(0.1);
   command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 0.1, its start; 0: none)")
       ->check(CLI::NonNegativeNumber);
-  command->callback([o, random_steps, gamma, cql_weight, max_alpha, observation_version]() {
-    if (*gamma > 0.0) o->sac.gamma = o->ppo.gamma = *gamma;
+  command->callback([o, random_steps, cql_weight, max_alpha, observation_version]() {
+    o->ppo.gamma = o->sac.gamma;  // one discount for every algorithm (SPEC 10)
     o->sac.network.scalar_inputs = o->ppo.network.scalar_inputs = ObservationScalarCount(*observation_version);
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
     if (o->algo == "cql") {
