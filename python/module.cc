@@ -168,6 +168,7 @@ PYBIND11_MODULE(_carrot, m) {
   m.attr("PLANNERS") = PlannerNames();
   m.attr("WALKERS") = WalkerNames();
   m.attr("STRESS_FAMILIES") = StressFamilies();
+  m.attr("WALLS_FAMILIES") = WallsFamilies();
 
   py::class_<SubgoalCommand>(m, "Command", "A planner's subgoal: MPC target, turning rates and the polar action")
       .def_property_readonly("action", [](const SubgoalCommand& c) { return py::make_tuple(c.action.distance, c.action.direction); })
@@ -246,9 +247,9 @@ PYBIND11_MODULE(_carrot, m) {
   });
   m.def("suite_yaml", [](const py::object& source) { return YamlTexts(ScenariosFrom(source)); }, py::arg("source"));
   m.def("generate_suite_yaml", [](const std::string& kind, uint64_t seed) {
-    const SuiteKind k = kind == "train" ? SuiteKind::kTrain : kind == "unseen" ? SuiteKind::kUnseen
-                      : kind == "stress" ? SuiteKind::kStress : throw py::value_error("suite kind: train, unseen or stress");
-    return YamlTexts(GenerateSuite(k, seed));
+    const auto named = FindNamedSuite(kind);
+    if (!named) throw py::value_error("suite kind: " + NamedSuiteList());
+    return YamlTexts(GenerateSuite(named->kind, seed));
   }, py::arg("kind"), py::arg("seed"));
   m.def("run_json", &Run, py::arg("planner"), py::arg("suite"), py::arg("trials"), py::arg("seed"), py::arg("walker"),
         py::arg("policy"), py::arg("stochastic"), py::arg("threads"), py::arg("options"));

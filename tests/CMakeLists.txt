@@ -61,9 +61,9 @@ if(CARROT_BUILD_PYTHON)
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
   set_tests_properties(Python.example_train_ppo PROPERTIES PASS_REGULAR_EXPRESSION "done: 2048 env steps")
   set_tests_properties(Python.example_evaluate_policy PROPERTIES PASS_REGULAR_EXPRESSION "successes.*wrote")
-  # The committed policy solves 24 of the 25 unseen scenarios (as in the README's table), then the ablated run.
+  # The committed policy solves all 25 unseen scenarios (as in the README's table), then the ablated run.
   set_tests_properties(Python.example_ablate_inputs PROPERTIES PASS_REGULAR_EXPRESSION
-                       "unseen, as observed: 24/25 successes.*failed: unseen-18\n.*holding omega,d_c_prev,phi_c_prev at 0: [0-9]+/25")
+                       "unseen, as observed: 25/25 successes.*failed: none\n.*holding omega,d_c_prev,phi_c_prev at 0: [0-9]+/25")
   set_tests_properties(Python.bench_env_steps PROPERTIES PASS_REGULAR_EXPRESSION "VectorEnv\\(8\\) C\\+\\+")
 endif()
 

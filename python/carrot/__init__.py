@@ -19,13 +19,14 @@ from . import _carrot, spaces
 __all__ = [
     "NavigationEnv", "VectorEnv", "Command", "Planner", "Policy", "load_policy", "make_planner",
     "load_suite", "generate_suite", "run", "evaluate", "normalise_scalars", "observation_space",
-    "action_space", "SCALAR_NAMES", "PLANNERS", "WALKERS", "STRESS_FAMILIES", "spaces",
+    "action_space", "SCALAR_NAMES", "PLANNERS", "WALKERS", "STRESS_FAMILIES", "WALLS_FAMILIES", "spaces",
 ]
 
 SCALAR_NAMES = list(_carrot.SCALAR_NAMES)
 PLANNERS = list(_carrot.PLANNERS)
 WALKERS = list(_carrot.WALKERS)
 STRESS_FAMILIES = list(_carrot.STRESS_FAMILIES)
+WALLS_FAMILIES = list(_carrot.WALLS_FAMILIES)
 GRID_CELLS = _carrot.GRID_CELLS
 MAX_DISTANCE = _carrot.MAX_DISTANCE
 MAX_DIRECTION = _carrot.MAX_DIRECTION
@@ -80,12 +81,12 @@ def _yaml_to_dicts(texts):
 
 
 def load_suite(suite):
-    """The scenarios of a suite name (train, unseen, stress) or a file / folder, as dicts."""
+    """The scenarios of a suite name (train, unseen, stress, walls) or a file / folder, as dicts."""
     return _yaml_to_dicts(_carrot.suite_yaml(_source(suite)))
 
 
 def generate_suite(kind, seed):
-    """The generator's suite `kind` (train, unseen, stress) with another seed, as dicts."""
+    """The generator's suite `kind` (train, unseen, stress, walls) with another seed, as dicts."""
     return _yaml_to_dicts(_carrot.generate_suite_yaml(kind, int(seed)))
 
 
@@ -97,7 +98,7 @@ def normalise_scalars(scalars):
 class NavigationEnv:
     """One walking step per env step (SPEC 8), with the Gymnasium API.
 
-    suite: "train", "unseen", "stress", a scenario file or folder, or scenario dicts.
+    suite: "train", "unseen", "stress", "walls", a scenario file or folder, or scenario dicts.
     walker: "lip" (embedded LIP simulator) or "mujoco" (full-body biped).
     Each episode draws a scenario uniformly; reset(options={"scenario": i or name}) picks one.
     options: max_steps, mpc_rate_hz, goal_tolerance, velocity_noise, push_probability, push_magnitude,

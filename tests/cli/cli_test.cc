@@ -76,7 +76,9 @@ TEST(Cli, BenchTrainReportsEveryUpdatePathSideBySide) {
   const auto json = nlohmann::json::parse(result.output);
   for (const char* path : {"reference", "fast", "fast_async", "fast_critics", "fast_shared"}) {
     EXPECT_GT(json["train_env_steps_per_s"][path].get<double>(), 0.0) << path;
-    if (std::string(path) != "fast_async") EXPECT_GT(json["train_updates_per_s"][path].get<double>(), 0.0) << path;
+    if (std::string(path) != "fast_async") {
+      EXPECT_GT(json["train_updates_per_s"][path].get<double>(), 0.0) << path;
+    }
   }
   EXPECT_GT(json["train_cql_update_ms"]["reference"].get<double>(), 0.0);
   EXPECT_GT(json["train_ppo_update_ms"]["fast"].get<double>(), 0.0);
@@ -252,6 +254,23 @@ TEST(Cli, ScenariosCommandIsDeterministic) {
   EXPECT_EQ(files, 25);
   // The written folder loads back as a suite.
   EXPECT_EQ(RunCarrot("run --planner lmpc --suite-dir " + a.string() + " --max-steps 2 --quiet", true).exit_code, 0);
+}
+
+TEST(Cli, WallsSuiteIsWrittenAndJoinsAnotherWithPlus) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "suite_walls";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(RunCarrot("scenarios --suite walls --out " + dir.string(), true).exit_code, 0);
+  int files = 0;
+  for (const auto& item : std::filesystem::directory_iterator(dir)) files += item.path().extension() == ".yaml";
+  EXPECT_EQ(files, 60);
+  EXPECT_TRUE(std::filesystem::exists(dir / "walls-elbow-3.yaml"));
+  // Two suites joined by '+' run as one: 50 + 60 scenarios, one step each.
+  const CommandResult joined = RunCarrot("run --planner lmpc --suite train+walls --max-steps 1 --json --quiet", false);
+  ASSERT_EQ(joined.exit_code, 0) << joined.output;
+  EXPECT_EQ(nlohmann::json::parse(joined.output)["episodes"].size(), 110u);
+  const CommandResult bad = RunCarrot("run --planner lmpc --suite train+wals --max-steps 1 --quiet", true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("wals: no such suite"), std::string::npos) << bad.output;
 }
 
 TEST(Cli, CollectWritesTheDatasetAndReportsItsStatistics) {

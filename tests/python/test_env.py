@@ -156,6 +156,12 @@ class ScenariosAndErrors(unittest.TestCase):
         self.assertEqual(a, b)
         self.assertEqual(len(a), 5 * len(carrot.STRESS_FAMILIES))
         self.assertNotEqual(a, carrot.load_suite("stress"))
+        walls = carrot.load_suite("walls")
+        self.assertEqual(len(walls), 15 * len(carrot.WALLS_FAMILIES))
+        self.assertEqual(carrot.WALLS_FAMILIES, ["scattered", "block", "elbow", "stagger"])
+        self.assertEqual(carrot.load_suite("train+walls")[50:], walls)
+        with self.assertRaisesRegex(ValueError, "train, unseen, stress or walls"):
+            carrot.generate_suite("wall", 1)
 
     def test_bad_input_is_a_clear_error(self):
         with self.assertRaisesRegex(ValueError, "no-such-folder"):

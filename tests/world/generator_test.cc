@@ -156,6 +156,16 @@ TEST(GeneratorTest, GenerationIsDeterministic) {
   EXPECT_NE(SuiteText(GenerateSuite(SuiteKind::kUnseen, kUnseenSeed + 1)), unseen_a);
 }
 
+// True when a disc of radius 0.25 m walking the straight line from start to goal hits an obstacle.
+bool StraightLineBlocked(const Scenario& s) {
+  Scenario straight;
+  straight.goal = s.goal;
+  straight.obstacles = s.obstacles;
+  bool blocked = false;
+  for (double t = 0.0; t <= 1.0; t += 0.005) blocked |= straight.BoundedClearance(t * s.goal, 1.0) < 0.25;
+  return blocked;
+}
+
 TEST(GeneratorTest, StressSuiteHasSixFamiliesOfFiveSolvableScenarios) {
   const std::vector<Scenario> stress = EmbeddedSuite("stress").value();
   ASSERT_EQ(stress.size(), 30u);
@@ -194,16 +204,83 @@ TEST(GeneratorTest, StressSuiteHasSixFamiliesOfFiveSolvableScenarios) {
     if (family == "trap") EXPECT_GE(count, 3);      // the U's three walls
     if (family == "corridor") EXPECT_EQ(count, 4);  // two walls and two blocks
     // The U lies across the straight line: walking straight at the goal ends inside it.
-    if (family == "trap") {
-      Scenario straight;
-      straight.goal = s.goal;
-      straight.obstacles = s.obstacles;
-      bool blocked = false;
-      for (double t = 0.0; t <= 1.0; t += 0.005) blocked |= straight.BoundedClearance(t * s.goal, 1.0) < 0.25;
-      EXPECT_TRUE(blocked);
-    }
+    if (family == "trap") EXPECT_TRUE(StraightLineBlocked(s));
   }
   EXPECT_EQ(names.size(), 30u);
+}
+
+TEST(GeneratorTest, WallsSuiteHasFourFamiliesOfFifteenSolvableScenarios) {
+  const std::vector<Scenario> walls = EmbeddedSuite("walls").value();
+  ASSERT_EQ(walls.size(), 60u);
+  EXPECT_EQ(SuiteText(walls), SuiteText(GenerateSuite(SuiteKind::kWalls, kWallsSeed)));  // deterministic
+  EXPECT_NE(SuiteText(walls), SuiteText(GenerateSuite(SuiteKind::kWalls, kWallsSeed + 1)));
+  EXPECT_EQ(WallsFamilies(), (std::vector<std::string>{"scattered", "block", "elbow", "stagger"}));
+  const GeneratorParams params;
+  std::set<std::string> names;
+  int blocked_block = 0, blocked_elbow = 0, blocked_stagger = 0;
+  for (size_t i = 0; i < walls.size(); ++i) {
+    const Scenario& s = walls[i];
+    SCOPED_TRACE(s.name);
+    const std::string& family = WallsFamilies()[i / kWallsPerFamily];
+    EXPECT_EQ(s.name, "walls-" + family + "-" + std::to_string(i % kWallsPerFamily));
+    names.insert(s.name);
+    EXPECT_TRUE(ValidateScenario(s).ok()) << ValidateScenario(s).message();
+    EXPECT_TRUE(HasCollisionFreePath(s, params));
+    EXPECT_FALSE(s.start_heading.has_value());
+    EXPECT_GE(s.goal.norm(), 8.0 - 1e-3);
+    EXPECT_LE(s.goal.norm(), 11.0 + 1e-3);
+    EXPECT_GE(s.goal.minCoeff(), -1e-3);  // the goal lies in the obstacle quadrant
+    for (const auto& o : s.obstacles) {
+      EXPECT_GE(o.SignedDistance(s.start), params.endpoint_clearance);
+      EXPECT_GE(o.SignedDistance(s.goal), params.endpoint_clearance);
+    }
+    // Walls are 0.3 m thick rectangles: count the obstacles that are long four-vertex polygons.
+    int wall_count = 0;
+    for (const auto& o : s.obstacles) {
+      if (o.type() != ShapeType::kPolygon || o.polygon().vertices.size() != 4) continue;
+      const auto& v = o.polygon().vertices;
+      const double a = (v[1] - v[0]).norm(), b = (v[2] - v[1]).norm();
+      wall_count += std::min(a, b) < 0.31 && std::max(a, b) >= 1.5 - 1e-3;
+    }
+    const int count = static_cast<int>(s.obstacles.size());
+    if (family == "scattered") {
+      EXPECT_GE(wall_count, 2);
+      EXPECT_LE(count, 6);
+    }
+    if (family == "block") {
+      EXPECT_GE(wall_count, 1);
+      EXPECT_GE(count, 2);
+      EXPECT_LE(count, 4);
+      blocked_block += StraightLineBlocked(s);
+    }
+    if (family == "elbow") {
+      EXPECT_GE(wall_count, 2);
+      blocked_elbow += StraightLineBlocked(s);
+    }
+    if (family == "stagger") {
+      EXPECT_GE(wall_count, 2);
+      EXPECT_LE(count, 3);
+      blocked_stagger += StraightLineBlocked(s);
+    }
+  }
+  EXPECT_EQ(names.size(), 60u);
+  // Block, elbow and stagger put their walls across the straight line (the random obstacles only add to it).
+  EXPECT_EQ(blocked_elbow, kWallsPerFamily);
+  EXPECT_EQ(blocked_stagger, kWallsPerFamily);
+  EXPECT_GE(blocked_block, kWallsPerFamily - 3);  // a block offset by up to 1.5 m may leave the line free
+  // No scenario of the walls suite is one of the evaluated suites' (disjoint names and obstacle sets).
+  for (const char* other : {"train", "unseen", "stress"}) {
+    for (const auto& s : EmbeddedSuite(other).value()) EXPECT_EQ(names.count(s.name), 0u);
+  }
+}
+
+TEST(GeneratorTest, NamedSuitesListEverySuiteWithItsSeed) {
+  ASSERT_EQ(NamedSuites().size(), 4u);
+  EXPECT_EQ(FindNamedSuite("walls")->kind, SuiteKind::kWalls);
+  EXPECT_EQ(FindNamedSuite("walls")->default_seed, kWallsSeed);
+  EXPECT_EQ(FindNamedSuite("stress")->default_seed, kStressSeed);
+  EXPECT_FALSE(FindNamedSuite("Train").has_value());
+  EXPECT_EQ(NamedSuiteList(), "train, unseen, stress or walls");
 }
 
 TEST(GeneratorTest, GoldenFirstObstaclesOfTheEmbeddedSuites) {

@@ -455,6 +455,26 @@ TEST(ScenarioSuiteTest, LoadSuiteReadsAYamlListFile) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ScenarioSuiteTest, SuitesJoinedByPlusAreConcatenatedInOrder) {
+  const std::filesystem::path dir = FreshTempDir("carrot_scenario_io_join");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "one.yaml";
+  std::ofstream(file) << "name: extra\nstart: {x: 0, y: 0}\ngoal: {x: 6, y: 1}\n";
+  const auto joined = LoadSuite("train+walls+" + file.string());
+  ASSERT_TRUE(joined.ok()) << joined.status().message();
+  ASSERT_EQ(joined->size(), 50u + 60u + 1u);
+  EXPECT_EQ((*joined)[0].name, "train-00");
+  EXPECT_EQ((*joined)[50].name, "walls-scattered-0");
+  EXPECT_EQ((*joined)[110].name, "extra");
+  ExpectSameScenario((*joined)[77], EmbeddedSuite("walls").value()[27]);
+
+  const auto bad = LoadSuite("train+no_such_suite_here");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_CONTAINS(bad.status().message(), "no_such_suite_here: no such suite");
+  EXPECT_CONTAINS(bad.status().message(), "train, unseen, stress or walls");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ScenarioSuiteTest, ABadFileInAFolderNamesThatFile) {
   const std::filesystem::path dir = FreshTempDir("carrot_scenario_io_bad");
   std::filesystem::create_directories(dir);

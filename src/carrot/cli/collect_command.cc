@@ -47,7 +47,7 @@ void AddCollectCommand(CLI::App& app) {
   command->add_option("--transitions", o->collect.transitions, "number of transitions (default 10000)")
       ->check(CLI::Range(1, 100000000));
   command->add_option("--out", o->out, "output file (.h5)")->required();
-  command->add_option("--suite", o->suite, "train (default), unseen, or a scenario file / folder");
+  command->add_option("--suite", o->suite, "train (default), unseen, stress, walls, a scenario file / folder, or several joined by +");
   command->add_option("--seed", o->collect.seed, "base seed: episode e uses MixSeed(seed, e)");
   command->add_option("--max-steps", o->collect.episode.max_steps, "time-out in walking steps (default 150)")
       ->check(CLI::Range(1, 100000));

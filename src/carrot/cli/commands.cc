@@ -85,15 +85,15 @@ void AddScenariosCommand(CLI::App& app) {
   auto suite = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto seed = std::make_shared<uint64_t>(0);
-  command->add_option("--suite", *suite, "train (50 scenarios), unseen (25) or stress (30)")
+  command->add_option("--suite", *suite, "train (50 scenarios), unseen (25), stress (30) or walls (60, a training set)")
       ->required()
-      ->check(CLI::IsMember({"train", "unseen", "stress"}));
+      ->check(CLI::IsMember({"train", "unseen", "stress", "walls"}));
   command->add_option("--seed", *seed, "generator seed (default: the suite's fixed seed)");
   command->add_option("--out", *out, "output folder")->required();
   command->callback([=]() {
-    const SuiteKind kind = *suite == "train" ? SuiteKind::kTrain : *suite == "unseen" ? SuiteKind::kUnseen : SuiteKind::kStress;
-    const uint64_t default_seed = kind == SuiteKind::kTrain ? kTrainSeed : kind == SuiteKind::kUnseen ? kUnseenSeed : kStressSeed;
-    const uint64_t used_seed = *seed ? *seed : default_seed;
+    const NamedSuite named = FindNamedSuite(*suite).value();
+    const SuiteKind kind = named.kind;
+    const uint64_t used_seed = *seed ? *seed : named.default_seed;
     const auto scenarios = GenerateSuite(kind, used_seed);
     const Status written = WriteSuite(scenarios, *out);
     if (!written.ok()) Fail(written.message());
@@ -141,7 +141,7 @@ void AddRunCommand(CLI::App& app) {
                       "high-level planner: lmpc (goal-direct LMPC baseline), rrt-lmpc (RRT expert + LMPC), nmpc (nonlinear MPC toward the goal, IPOPT), policy (a trained policy, --policy FILE)");
   command->add_option("--policy", o->policy, "policy file for --planner policy (default: the committed policies/sac-demo/policy.pt)");
   command->add_flag("--stochastic", o->stochastic, "policy: sample actions instead of the deterministic mean");
-  auto* suite = command->add_option("--suite", o->suite, "train, unseen, stress, or a scenario file / folder");
+  auto* suite = command->add_option("--suite", o->suite, "train, unseen, stress, walls, a scenario file / folder, or several joined by +");
   auto* scenario = command->add_option("--scenario", o->scenario, "one scenario file");
   auto* suite_dir = command->add_option("--suite-dir", o->suite_dir, "folder of scenario files");
   suite->excludes(scenario)->excludes(suite_dir);

@@ -22,6 +22,7 @@
 #include "carrot/eval/evaluation.h"
 #include "carrot/eval/robustness.h"
 #include "carrot/eval/run_json.h"
+#include "carrot/world/generator.h"
 #include "carrot/world/scenario_io.h"
 
 namespace carrot::cli {
@@ -72,7 +73,7 @@ std::vector<std::string> SplitList(const std::string& text) {
 }
 
 std::string SuiteName(const std::string& source) {
-  if (source == "train" || source == "unseen" || source == "stress") return source;
+  if (FindNamedSuite(source)) return source;
   const fs::path path = fs::path(source).lexically_normal();
   std::string name = path.filename().string();
   if (name.empty()) name = path.parent_path().filename().string();

@@ -33,7 +33,7 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   command->add_option("--episodes", o->episodes, "training episodes (default 10000)")->check(CLI::Range(1, 100000000));
   command->add_flag("--resume", o->resume, "continue the run in --out from its checkpoint");
   command->add_option("--seed", o->seed, "seed of the run");
-  command->add_option("--suite", o->suite, "training scenarios: train (default), unseen, or a file / folder");
+  command->add_option("--suite", o->suite, "training scenarios: train (default), walls, another suite, a file / folder, or several joined by + (train+walls)");
   command->add_option("--rho-start", o->rho_start, "demonstration share of a batch at the start (default 0.8)")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--rho-end", o->rho_end, "demonstration share after the decay (default 0)")->check(CLI::Range(0.0, 1.0));

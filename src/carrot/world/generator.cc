@@ -192,7 +192,66 @@ Scenario DrawStressScenario(const std::string& family, DeterministicRng& rng, co
   return scenario;
 }
 
+// One draw of a walls family (SuiteKind::kWalls): walls in shapes none of the evaluated suites
+// has, the goal 8-11 m away in the obstacle quadrant like the stress suite's.
+Scenario DrawWallsScenario(const std::string& family, DeterministicRng& rng, const GeneratorParams& params) {
+  Scenario scenario;
+  scenario.start = Eigen::Vector2d::Zero();
+  const double bearing = rng.Uniform(0.0, kPi / 2);
+  const double distance = rng.Uniform(8.0, 11.0);
+  scenario.goal = {Round3(distance * std::cos(bearing)), Round3(distance * std::sin(bearing))};
+  const Eigen::Vector2d way = scenario.goal.normalized(), side(-way.y(), way.x());
+  auto random_obstacles = [&](int count) {
+    for (int i = 0; i < count; ++i) scenario.obstacles.push_back(RandomObstacle(rng, params));
+  };
+  auto direction = [](double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); };
+  if (family == "scattered") {
+    const int count = rng.UniformInt(2, 4);
+    for (int i = 0; i < count; ++i) {
+      const double x = rng.Uniform(params.center_min, params.center_max);
+      const double y = rng.Uniform(params.center_min, params.center_max);
+      const double angle = rng.Uniform(0.0, kPi);
+      scenario.obstacles.push_back(Wall({x, y}, direction(angle), rng.Uniform(1.5, 4.0), 0.3));
+    }
+    random_obstacles(rng.UniformInt(0, 2));
+  } else if (family == "block") {
+    const double at = rng.Uniform(0.35, 0.65) * distance, offset = rng.Uniform(-1.5, 1.5);
+    scenario.obstacles.push_back(Wall(at * way + offset * side, side, rng.Uniform(3.0, 6.0), 0.3));
+    random_obstacles(rng.UniformInt(1, 3));
+  } else if (family == "elbow") {
+    // Half a U: one wall across the way and one arm from its end back toward the start.
+    const double across = rng.Uniform(2.0, 3.5), arm = rng.Uniform(1.5, 3.0), s = rng.UniformInt(0, 1) ? 1.0 : -1.0;
+    const Eigen::Vector2d corner = rng.Uniform(0.45, 0.65) * distance * way + s * rng.Uniform(0.5, 1.5) * side;
+    scenario.obstacles.push_back(Wall(corner - s * (across / 2) * side, side, across + 0.3, 0.3));
+    scenario.obstacles.push_back(Wall(corner - (arm / 2) * way, way, arm, 0.3));
+    random_obstacles(rng.UniformInt(0, 2));
+  } else {  // stagger: walls from alternating sides across the way, so the path weaves
+    const int count = rng.UniformInt(2, 3);
+    const double first = rng.Uniform(0.25, 0.35) * distance, spacing = rng.Uniform(2.0, 3.0);
+    double s = rng.UniformInt(0, 1) ? 1.0 : -1.0;
+    for (int i = 0; i < count; ++i, s = -s) {
+      const double length = rng.Uniform(2.0, 3.5);
+      const Eigen::Vector2d middle = (first + i * spacing) * way + s * (length / 2 - rng.Uniform(0.3, 0.8)) * side;
+      scenario.obstacles.push_back(Wall(middle, side, length, 0.3));
+    }
+  }
+  return scenario;
+}
+
 }  // namespace
+
+const std::vector<std::string>& WallsFamilies() {
+  static const std::vector<std::string> families = {"scattered", "block", "elbow", "stagger"};
+  return families;
+}
+
+Scenario GenerateWallsScenario(const std::string& name, const std::string& family, uint64_t seed,
+                               const GeneratorParams& params) {
+  return FirstValidDraw(name, {params.area_max, params.area_max}, seed, params,
+                        [&](DeterministicRng& rng) -> std::optional<Scenario> {
+                          return DrawWallsScenario(family, rng, params);
+                        });
+}
 
 Scenario GenerateStressScenario(const std::string& name, const std::string& family, uint64_t seed,
                                 const GeneratorParams& params) {
@@ -249,6 +308,14 @@ std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const Generat
       std::snprintf(name, sizeof(name), "unseen-%02d", index);
       suite.push_back(GenerateScenario(name, 8, Eigen::Vector2d(10.0, 10.0), MixSeed(seed, index), params));
     }
+  } else if (kind == SuiteKind::kWalls) {
+    int index = 0;
+    for (const auto& family : WallsFamilies()) {
+      for (int i = 0; i < kWallsPerFamily; ++i, ++index) {
+        std::snprintf(name, sizeof(name), "walls-%s-%d", family.c_str(), i);
+        suite.push_back(GenerateWallsScenario(name, family, MixSeed(seed, index), params));
+      }
+    }
   } else {
     int index = 0;
     for (const auto& family : StressFamilies()) {
@@ -261,11 +328,34 @@ std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const Generat
   return suite;
 }
 
-std::optional<std::vector<Scenario>> EmbeddedSuite(const std::string& name) {
-  if (name == "train") return GenerateSuite(SuiteKind::kTrain, kTrainSeed);
-  if (name == "unseen") return GenerateSuite(SuiteKind::kUnseen, kUnseenSeed);
-  if (name == "stress") return GenerateSuite(SuiteKind::kStress, kStressSeed);
+const std::vector<NamedSuite>& NamedSuites() {
+  static const std::vector<NamedSuite> suites = {{"train", SuiteKind::kTrain, kTrainSeed},
+                                                 {"unseen", SuiteKind::kUnseen, kUnseenSeed},
+                                                 {"stress", SuiteKind::kStress, kStressSeed},
+                                                 {"walls", SuiteKind::kWalls, kWallsSeed}};
+  return suites;
+}
+
+std::optional<NamedSuite> FindNamedSuite(const std::string& name) {
+  for (const NamedSuite& suite : NamedSuites())
+    if (name == suite.name) return suite;
   return std::nullopt;
+}
+
+std::string NamedSuiteList() {
+  std::string list;
+  const auto& suites = NamedSuites();
+  for (size_t i = 0; i < suites.size(); ++i) {
+    if (i > 0) list += i + 1 == suites.size() ? " or " : ", ";
+    list += suites[i].name;
+  }
+  return list;
+}
+
+std::optional<std::vector<Scenario>> EmbeddedSuite(const std::string& name) {
+  const auto suite = FindNamedSuite(name);
+  if (!suite) return std::nullopt;
+  return GenerateSuite(suite->kind, suite->default_seed);
 }
 
 bool HasCollisionFreePath(const Scenario& scenario, const GeneratorParams& params) {

@@ -53,14 +53,21 @@ struct GeneratorParams {
   int max_attempts = 1000;               // redraws per scenario before giving up
 };
 
-enum class SuiteKind { kTrain, kUnseen, kStress };
+enum class SuiteKind { kTrain, kUnseen, kStress, kWalls };
 
 inline constexpr uint64_t kTrainSeed = 20250101;   // default seed of the embedded train suite
 inline constexpr uint64_t kUnseenSeed = 20250202;  // default seed of the embedded unseen suite
 inline constexpr uint64_t kStressSeed = 20261216;  // default seed of the embedded stress suite
+inline constexpr uint64_t kWallsSeed = 20261218;   // default seed of the embedded walls suite
+inline constexpr int kWallsPerFamily = 15;
 
 // The families of the stress suite, 5 scenarios each, in this order (names stress-<family>-<i>).
 const std::vector<std::string>& StressFamilies();
+
+// The families of the walls suite, kWallsPerFamily scenarios each (names walls-<family>-<i>): a
+// training set of wall shapes that no evaluated suite has, for testing generalisation to the
+// stress families (docs/training.md, "Training on wall families").
+const std::vector<std::string>& WallsFamilies();
 
 // One random obstacle of a random type (circle, ellipse, polygon), centred in the area.
 Obstacle RandomObstacle(DeterministicRng& rng, const GeneratorParams& params);
@@ -73,16 +80,35 @@ Scenario GenerateScenario(const std::string& name, int obstacle_count, const std
 Scenario GenerateStressScenario(const std::string& name, const std::string& family, uint64_t seed,
                                 const GeneratorParams& params = {});
 
+// One scenario of a walls family (WallsFamilies), path-checked like GenerateScenario.
+Scenario GenerateWallsScenario(const std::string& name, const std::string& family, uint64_t seed,
+                               const GeneratorParams& params = {});
+
 // train: 50 scenarios (10 each with 0, 1, 2, 6, 8 obstacles, random goals);
 // unseen: 25 scenarios with 8 obstacles and goal (10, 10);
 // stress: 30 scenarios of families in neither (StressFamilies): dense (10-14 random obstacles),
 // behind (the goal behind or beside the start heading, 6 obstacles), gap (a 7 m wall across the
 // way with one 1.2-1.6 m gap), large (2-3 discs of radius 1.4-2.2 m near the straight line), trap
 // (a U open toward the start, the goal behind it) and corridor (two 5 m walls 1.3-1.8 m apart on
-// the way, the goal beyond). Every scenario passes the path check.
+// the way, the goal beyond). walls (not evaluated by default; a training set): 60 scenarios of
+// four wall families, 15 each: scattered (2-4 walls of 1.5-4 m at random places and angles, 0-2
+// random obstacles), block (one 3-6 m wall across the way, 1-3 random obstacles), elbow (a 2-3.5 m
+// wall across the way and a 1.5-3 m arm from its end back toward the start, 0-2 random
+// obstacles) and stagger (2-3 walls of 2-3.5 m from alternating sides across the way). Every
+// scenario passes the path check.
 std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const GeneratorParams& params = {});
 
-// "train" / "unseen" / "stress" with their default seeds; nullopt for any other name.
+// The embedded suites by name ("train", "unseen", "stress", "walls") with their default seeds.
+struct NamedSuite {
+  const char* name;
+  SuiteKind kind;
+  uint64_t default_seed;
+};
+const std::vector<NamedSuite>& NamedSuites();
+std::optional<NamedSuite> FindNamedSuite(const std::string& name);
+std::string NamedSuiteList();  // "train, unseen, stress or walls", for error messages
+
+// "train" / "unseen" / "stress" / "walls" with their default seeds; nullopt for any other name.
 std::optional<std::vector<Scenario>> EmbeddedSuite(const std::string& name);
 
 // True when a grid search finds a path from start to goal whose cells all keep `inflation`

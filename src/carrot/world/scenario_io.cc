@@ -157,6 +157,15 @@ StatusOr<std::vector<Scenario>> LoadScenarioFile(const std::filesystem::path& pa
 
 StatusOr<std::vector<Scenario>> LoadSuite(const std::string& name_or_path) {
   if (const auto embedded = EmbeddedSuite(name_or_path)) return *embedded;
+  if (const size_t plus = name_or_path.find('+'); plus != std::string::npos && !std::filesystem::exists(name_or_path)) {
+    auto first = LoadSuite(name_or_path.substr(0, plus));
+    if (!first.ok()) return first.status();
+    auto rest = LoadSuite(name_or_path.substr(plus + 1));
+    if (!rest.ok()) return rest.status();
+    std::vector<Scenario> all = std::move(first).value();
+    for (auto& scenario : rest.value()) all.push_back(std::move(scenario));
+    return all;
+  }
   const std::filesystem::path path(name_or_path);
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
@@ -176,7 +185,7 @@ StatusOr<std::vector<Scenario>> LoadSuite(const std::string& name_or_path) {
     return all;
   }
   if (std::filesystem::exists(path, error)) return LoadScenarioFile(path);
-  return Status::Error(name_or_path + ": no such suite (use train, unseen, stress, a scenario file or a folder)");
+  return Status::Error(name_or_path + ": no such suite (use " + NamedSuiteList() + ", a scenario file or a folder, or several joined by '+')");
 }
 
 std::string ScenarioToYaml(const Scenario& scenario) {

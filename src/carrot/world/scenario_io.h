@@ -12,7 +12,8 @@ namespace carrot {
 // Parses YAML text; `source` names the file in error messages.
 StatusOr<std::vector<Scenario>> ParseScenarios(const std::string& yaml_text, const std::string& source);
 StatusOr<std::vector<Scenario>> LoadScenarioFile(const std::filesystem::path& path);
-// A file, a folder (every *.yaml / *.yml, sorted by name) or an embedded suite name.
+// A file, a folder (every *.yaml / *.yml, sorted by name) or an embedded suite name, or several
+// of these joined by "+" (their scenarios in that order), e.g. "train+walls".
 StatusOr<std::vector<Scenario>> LoadSuite(const std::string& name_or_path);
 
 std::string ScenarioToYaml(const Scenario& scenario);
