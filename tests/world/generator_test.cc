@@ -268,9 +268,10 @@ TEST(GeneratorTest, WallsSuiteHasFourFamiliesOfFifteenSolvableScenarios) {
   EXPECT_EQ(blocked_elbow, kWallsPerFamily);
   EXPECT_EQ(blocked_stagger, kWallsPerFamily);
   EXPECT_GE(blocked_block, kWallsPerFamily - 3);  // a block offset by up to 1.5 m may leave the line free
-  // No scenario of the walls suite is one of the evaluated suites' (disjoint names and obstacle sets).
+  // No scenario of the walls suite has the name of one of the evaluated suites'.
   for (const char* other : {"train", "unseen", "stress"}) {
-    for (const auto& s : EmbeddedSuite(other).value()) EXPECT_EQ(names.count(s.name), 0u);
+    const std::vector<Scenario> suite = EmbeddedSuite(other).value();  // the loop must not outlive it
+    for (const auto& s : suite) EXPECT_EQ(names.count(s.name), 0u);
   }
 }
 
