@@ -87,14 +87,17 @@ void AddScenariosCommand(CLI::App& app) {
   auto seed = std::make_shared<uint64_t>(0);
   command->add_option("--suite", *suite, "train (50 scenarios), unseen (25), stress (30) or walls (60, a training set)")
       ->required()
-      ->check(CLI::IsMember({"train", "unseen", "stress", "walls"}));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names;
+        for (const NamedSuite& named : NamedSuites()) names.push_back(named.name);
+        return names;
+      }()));
   command->add_option("--seed", *seed, "generator seed (default: the suite's fixed seed)");
   command->add_option("--out", *out, "output folder")->required();
   command->callback([=]() {
     const NamedSuite named = FindNamedSuite(*suite).value();
-    const SuiteKind kind = named.kind;
     const uint64_t used_seed = *seed ? *seed : named.default_seed;
-    const auto scenarios = GenerateSuite(kind, used_seed);
+    const auto scenarios = GenerateSuite(named.kind, used_seed);
     const Status written = WriteSuite(scenarios, *out);
     if (!written.ok()) Fail(written.message());
     std::fprintf(stderr, "carrot: wrote %zu scenarios of suite '%s' (seed %llu) to %s\n", scenarios.size(),

@@ -142,17 +142,36 @@ Scenario FirstValidDraw(const std::string& name, const Eigen::Vector2d& fallback
   return empty;
 }
 
+// The start of a stress or walls scenario: start at the origin, the goal 8-11 m away toward the
+// obstacle area's quadrant (two draws: bearing, then distance), and the frame along the way.
+struct FarGoal {
+  Scenario scenario;
+  double bearing = 0.0, distance = 0.0;
+  Eigen::Vector2d way, side;  // unit vectors along the straight line and to its left
+};
+
+FarGoal DrawFarGoal(DeterministicRng& rng) {
+  FarGoal far;
+  far.scenario.start = Eigen::Vector2d::Zero();
+  far.bearing = rng.Uniform(0.0, kPi / 2);
+  far.distance = rng.Uniform(8.0, 11.0);
+  far.scenario.goal = {Round3(far.distance * std::cos(far.bearing)), Round3(far.distance * std::sin(far.bearing))};
+  far.way = far.scenario.goal.normalized();
+  far.side = {-far.way.y(), far.way.x()};
+  return far;
+}
+
+void AddRandomObstacles(Scenario& scenario, int count, DeterministicRng& rng, const GeneratorParams& params) {
+  for (int i = 0; i < count; ++i) scenario.obstacles.push_back(RandomObstacle(rng, params));
+}
+
 // One draw of a stress family (SuiteKind::kStress); it may block the way (the caller checks).
 Scenario DrawStressScenario(const std::string& family, DeterministicRng& rng, const GeneratorParams& params) {
-  Scenario scenario;
-  scenario.start = Eigen::Vector2d::Zero();
-  const double bearing = rng.Uniform(0.0, kPi / 2);  // toward the obstacle area's quadrant
-  const double distance = rng.Uniform(8.0, 11.0);
-  scenario.goal = {Round3(distance * std::cos(bearing)), Round3(distance * std::sin(bearing))};
-  const Eigen::Vector2d way = scenario.goal.normalized(), side(-way.y(), way.x());
-  auto random_obstacles = [&](int count) {
-    for (int i = 0; i < count; ++i) scenario.obstacles.push_back(RandomObstacle(rng, params));
-  };
+  FarGoal far = DrawFarGoal(rng);
+  Scenario& scenario = far.scenario;
+  const double bearing = far.bearing, distance = far.distance;
+  const Eigen::Vector2d way = far.way, side = far.side;
+  auto random_obstacles = [&](int count) { AddRandomObstacles(scenario, count, rng, params); };
   if (family == "dense") {
     random_obstacles(rng.UniformInt(10, 14));
   } else if (family == "behind") {
@@ -189,21 +208,17 @@ Scenario DrawStressScenario(const std::string& family, DeterministicRng& rng, co
     for (double s : {-1.0, 1.0})
       scenario.obstacles.push_back(Wall(middle + s * (width / 2 + 0.3 + 1.5) * side, side, 3.0, 0.3));
   }
-  return scenario;
+  return std::move(far.scenario);
 }
 
 // One draw of a walls family (SuiteKind::kWalls): walls in shapes none of the evaluated suites
-// has, the goal 8-11 m away in the obstacle quadrant like the stress suite's.
+// has, the goal drawn as the stress suite's.
 Scenario DrawWallsScenario(const std::string& family, DeterministicRng& rng, const GeneratorParams& params) {
-  Scenario scenario;
-  scenario.start = Eigen::Vector2d::Zero();
-  const double bearing = rng.Uniform(0.0, kPi / 2);
-  const double distance = rng.Uniform(8.0, 11.0);
-  scenario.goal = {Round3(distance * std::cos(bearing)), Round3(distance * std::sin(bearing))};
-  const Eigen::Vector2d way = scenario.goal.normalized(), side(-way.y(), way.x());
-  auto random_obstacles = [&](int count) {
-    for (int i = 0; i < count; ++i) scenario.obstacles.push_back(RandomObstacle(rng, params));
-  };
+  FarGoal far = DrawFarGoal(rng);
+  Scenario& scenario = far.scenario;
+  const double distance = far.distance;
+  const Eigen::Vector2d way = far.way, side = far.side;
+  auto random_obstacles = [&](int count) { AddRandomObstacles(scenario, count, rng, params); };
   auto direction = [](double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); };
   if (family == "scattered") {
     const int count = rng.UniformInt(2, 4);
@@ -235,7 +250,7 @@ Scenario DrawWallsScenario(const std::string& family, DeterministicRng& rng, con
       scenario.obstacles.push_back(Wall(middle, side, length, 0.3));
     }
   }
-  return scenario;
+  return std::move(far.scenario);
 }
 
 }  // namespace
@@ -245,20 +260,26 @@ const std::vector<std::string>& WallsFamilies() {
   return families;
 }
 
+namespace {
+
+// The first valid draw of `draw_family(family, rng, params)` from `seed` (FirstValidDraw).
+template <class DrawFamily>
+Scenario GenerateFamilyScenario(const std::string& name, const std::string& family, uint64_t seed,
+                                const GeneratorParams& params, DrawFamily draw_family) {
+  return FirstValidDraw(name, {params.area_max, params.area_max}, seed, params,
+                        [&](DeterministicRng& rng) -> std::optional<Scenario> { return draw_family(family, rng, params); });
+}
+
+}  // namespace
+
 Scenario GenerateWallsScenario(const std::string& name, const std::string& family, uint64_t seed,
                                const GeneratorParams& params) {
-  return FirstValidDraw(name, {params.area_max, params.area_max}, seed, params,
-                        [&](DeterministicRng& rng) -> std::optional<Scenario> {
-                          return DrawWallsScenario(family, rng, params);
-                        });
+  return GenerateFamilyScenario(name, family, seed, params, DrawWallsScenario);
 }
 
 Scenario GenerateStressScenario(const std::string& name, const std::string& family, uint64_t seed,
                                 const GeneratorParams& params) {
-  return FirstValidDraw(name, {params.area_max, params.area_max}, seed, params,
-                        [&](DeterministicRng& rng) -> std::optional<Scenario> {
-                          return DrawStressScenario(family, rng, params);
-                        });
+  return GenerateFamilyScenario(name, family, seed, params, DrawStressScenario);
 }
 
 Scenario GenerateScenario(const std::string& name, int obstacle_count, const std::optional<Eigen::Vector2d>& goal,
@@ -308,20 +329,18 @@ std::vector<Scenario> GenerateSuite(SuiteKind kind, uint64_t seed, const Generat
       std::snprintf(name, sizeof(name), "unseen-%02d", index);
       suite.push_back(GenerateScenario(name, 8, Eigen::Vector2d(10.0, 10.0), MixSeed(seed, index), params));
     }
-  } else if (kind == SuiteKind::kWalls) {
-    int index = 0;
-    for (const auto& family : WallsFamilies()) {
-      for (int i = 0; i < kWallsPerFamily; ++i, ++index) {
-        std::snprintf(name, sizeof(name), "walls-%s-%d", family.c_str(), i);
-        suite.push_back(GenerateWallsScenario(name, family, MixSeed(seed, index), params));
-      }
-    }
   } else {
+    // Families of `per_family` scenarios each, named <prefix>-<family>-<i>, scenario index as the seed's.
+    const bool walls = kind == SuiteKind::kWalls;
+    const char* prefix = walls ? "walls" : "stress";
+    const int per_family = walls ? kWallsPerFamily : 5;
     int index = 0;
-    for (const auto& family : StressFamilies()) {
-      for (int i = 0; i < 5; ++i, ++index) {
-        std::snprintf(name, sizeof(name), "stress-%s-%d", family.c_str(), i);
-        suite.push_back(GenerateStressScenario(name, family, MixSeed(seed, index), params));
+    for (const auto& family : walls ? WallsFamilies() : StressFamilies()) {
+      for (int i = 0; i < per_family; ++i, ++index) {
+        std::snprintf(name, sizeof(name), "%s-%s-%d", prefix, family.c_str(), i);
+        const uint64_t scenario_seed = MixSeed(seed, index);
+        suite.push_back(walls ? GenerateWallsScenario(name, family, scenario_seed, params)
+                              : GenerateStressScenario(name, family, scenario_seed, params));
       }
     }
   }
