@@ -114,20 +114,26 @@ TEST(MujocoWalker, StraightWalkLandsEveryFootOnItsFootstep) {
 
 // unseen-00: the measured full-body state leaves the LMPC's feasible set at the last re-solve of
 // two steps (the LIP walker would end the episode at the first, SPEC 7); the walker lands on the
-// last usable plan's footsteps instead and the goal is reached.
-TEST(MujocoWalker, WalksTheLastPlanThroughAnInfeasibleTouchdownToTheGoal) {
-  auto walker = MakeWalker();
-  Lmpc lmpc;
-  NavigationEnv env(lmpc, *walker);
-  const Scenario scenario = GenerateSuite(SuiteKind::kUnseen, kUnseenSeed).at(0);
-  GoalDirectPlanner planner;
-  env.Reset(scenario, 1);
-  planner.Reset(scenario, 1);
-  while (!env.done()) env.Step(planner.Plan(env.planner_observation()));
-  EXPECT_EQ(env.result().outcome, Outcome::kSuccess);
-  EXPECT_GE(env.result().fallback_touchdowns, 1);
-  EXPECT_GE(env.result().solves_infeasible, env.result().fallback_touchdowns);
-  EXPECT_FALSE(walker->fallen());
+// last usable plan's footsteps (Recovery::kLastPlan) or its capture steps (kCapture, the default)
+// instead and the goal is reached.
+TEST(MujocoWalker, WalksThroughAnInfeasibleTouchdownToTheGoalUnderEitherRecovery) {
+  for (const Recovery recovery : {Recovery::kLastPlan, Recovery::kCapture}) {
+    auto walker = MakeWalker();
+    Lmpc lmpc;
+    EpisodeParams episode;
+    episode.recovery = recovery;
+    NavigationEnv env(lmpc, *walker, episode);
+    const Scenario scenario = GenerateSuite(SuiteKind::kUnseen, kUnseenSeed).at(0);
+    GoalDirectPlanner planner;
+    env.Reset(scenario, 1);
+    planner.Reset(scenario, 1);
+    while (!env.done()) env.Step(planner.Plan(env.planner_observation()));
+    EXPECT_EQ(env.result().outcome, Outcome::kSuccess) << RecoveryName(recovery);
+    EXPECT_GE(env.result().fallback_steps, 1) << RecoveryName(recovery);
+    EXPECT_GE(env.result().solves_infeasible, env.result().fallback_touchdowns) << RecoveryName(recovery);
+    if (recovery == Recovery::kLastPlan) EXPECT_GE(env.result().fallback_touchdowns, 1);
+    EXPECT_FALSE(walker->fallen()) << RecoveryName(recovery);
+  }
 }
 
 TEST(MujocoWalker, TurnsAtTheMaximumRateAndWalksStraightUnderPushes) {

@@ -224,6 +224,14 @@ TEST(Cli, WalkerConfigFileSetsTheControllerAndBadOnesNameTheirField) {
   const CommandResult lip = RunCarrot("run --planner lmpc --scenario " + scenario.string() + " --walker-config " + config.string(), true);
   EXPECT_NE(lip.exit_code, 0);
   EXPECT_NE(lip.output.find("--walker-config needs --walker mujoco"), std::string::npos) << lip.output;
+  // --recovery picks what the full body does without a feasible footstep; the LIP walker has no such choice.
+  const CommandResult lip_recovery = RunCarrot("run --planner lmpc --scenario " + scenario.string() + " --recovery capture", true);
+  EXPECT_NE(lip_recovery.exit_code, 0);
+  EXPECT_NE(lip_recovery.output.find("--recovery needs --walker mujoco"), std::string::npos) << lip_recovery.output;
+  const CommandResult bad_recovery =
+      RunCarrot("run --walker mujoco --planner lmpc --scenario " + scenario.string() + " --recovery walk-on", true);
+  EXPECT_NE(bad_recovery.exit_code, 0);
+  EXPECT_NE(bad_recovery.output.find("--recovery"), std::string::npos) << bad_recovery.output;
 
   const auto typo = TempFile("walker-typo.yaml", "swing_hieght: 0.1\n");
   const CommandResult bad = RunCarrot("gait-check --walker-config " + typo.string(), true);

@@ -179,6 +179,11 @@ TEST(Evaluation, TablesShowRatiosAgainstTheReferenceAndFailedMethods) {
   e.results[1].summary = Summarise(e.results[1].episodes, "other", "train");
   const std::string full_body = EvaluationMarkdown(e);
   EXPECT_NE(full_body.find("| other | train | 5 | 1 | 2 | 0 |"), std::string::npos) << full_body;
+  EXPECT_NE(full_body.find("takes the LMPC's capture step"), std::string::npos) << full_body;
+  EXPECT_EQ(nlohmann::json::parse(EvaluationJson(e))["recovery"], "capture");
+  e.recovery = Recovery::kLastPlan;
+  EXPECT_NE(EvaluationMarkdown(e).find("`--recovery last-plan`"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(EvaluationJson(e))["recovery"], "last-plan");
 
   const nlohmann::json json = nlohmann::json::parse(EvaluationJson(e));
   EXPECT_EQ(json["format"], "carrot-evaluation");

@@ -36,7 +36,7 @@ TEST(Metrics, SuccessUnderTheLipRuleLeavesOutRecoveredTouchdowns) {
       Episode("a", 1, Outcome::kSuccess, 12, 90), Episode("b", 1, Outcome::kFall, 5, -70)};
   episodes[1].fallback_touchdowns = 2;  // trial 0: 2 successes, one of them recovered
   episodes[3].fallback_touchdowns = 1;  // a fall with one recovered touchdown before it
-  episodes[2].fallback_steps = 3;       // steps begun on the last plan, landed on a fresh footstep: no fall
+  episodes[2].fallback_steps = 3;       // steps that recovered but landed on a fresh footstep: no fall
   const Summary s = Summarise(episodes, "x", "suite");
   EXPECT_NEAR(s.success_rate.mean, 0.75, 1e-12);
   EXPECT_EQ(s.successes_lip_rule, 2);

@@ -470,6 +470,51 @@ TEST(Lmpc, AVelocityMarginKeepsThePlanInsideAndFallsBackToSpecBounds) {
   EXPECT_LT(feasible, 61);  // and the sweep reached states no step can catch
 }
 
+// Recover (the capture step of full-body walkers): past the edge of the feasible set it still
+// answers, with every footstep within reach and every obstacle row kept, and the least walking-
+// velocity violation it can; inside the set it is Solve's plan (the penalty is exact).
+TEST(Lmpc, RecoverTakesTheLeastViolatingReachableStepPastTheFeasibleSet) {
+  const std::vector<Obstacle> obstacles = {Obstacle::MakeCircle({{2.2, 0.0}, 0.3}).value()};  // ahead, in range
+  LmpcParams reach_only;  // KinematicViolation with the velocity bounds out of play: reach only
+  reach_only.forward_velocity_min = reach_only.lateral_velocity_min = -1e9;
+  reach_only.forward_velocity_max = reach_only.lateral_velocity_max = 1e9;
+  reach_only.maneuver_alpha = 0.0;
+  int infeasible = 0, agreed = 0;
+  double last_violation = 0.0;
+  for (double vy = 0.0; vy <= 0.8; vy += 0.02) {
+    FootstepInput input = WalkingInput(&obstacles);
+    input.com.velocity.y() = vy * StanceSign(input.stance);  // toward the side the next step must turn back
+    Lmpc lmpc;
+    const FootstepPlan plan = lmpc.Solve(input);
+    FootstepPlan capture;
+    ASSERT_TRUE(lmpc.Recover(input, &capture)) << "vy " << vy;
+    EXPECT_FALSE(IsUsable(capture.status));
+    EXPECT_EQ(capture.obstacle_constraints, 1);
+    EXPECT_LE(KinematicViolation(input, capture, reach_only), 1e-6) << "vy " << vy;
+    EXPECT_LE(CbfViolation(input, capture, lmpc.params()), 1e-6) << "vy " << vy;
+    if (IsUsable(plan.status)) {
+      EXPECT_LE(capture.max_violation, 1e-6) << "vy " << vy;
+      for (int k = 0; k < plan.horizon; ++k) EXPECT_LT((capture.footsteps[k] - plan.footsteps[k]).norm(), 1e-3) << k;
+      ++agreed;
+      continue;
+    }
+    ++infeasible;
+    // The violation left is what the sway beyond the edge forces: positive, growing with it.
+    const double violation = KinematicViolation(input, capture, lmpc.params());
+    EXPECT_NEAR(violation, capture.max_violation, 1e-6);
+    EXPECT_GT(violation, 0.0);
+    EXPECT_GE(violation, last_violation - 1e-6) << "vy " << vy;
+    if (infeasible == 1) EXPECT_LT(violation, 0.05);  // just past the edge: a little
+    last_violation = violation;
+    // The first footstep goes as far out as the leg reaches, to catch the sway.
+    const LipModel lip;
+    const ComState end = lip.Evolve(input.com, input.stance_foot, lip.step_duration() - input.time_in_step);
+    EXPECT_NEAR(std::abs(capture.footsteps[0].y() - end.position.y()), lmpc.params().reach, 1e-4) << "vy " << vy;
+  }
+  EXPECT_GT(agreed, 5);
+  EXPECT_GT(infeasible, 5);
+}
+
 TEST(Lmpc, TurningLimitsForwardSpeed) {
   const std::vector<Obstacle> none;
   FootstepInput input = WalkingInput(&none);

@@ -68,11 +68,17 @@ class FootstepsRunOut final : public FootstepController {
     return none_;
   }
   const FootstepPlan& last_feasible() const { return last_; }
+  bool Recover(const FootstepInput& input, FootstepPlan* out) override {
+    ++recoveries_;
+    return lmpc_.Recover(input, out);
+  }
+  int recoveries() const { return recoveries_; }
 
  private:
   Lmpc lmpc_;
   int feasible_solves_ = 0;
   int solves_ = 0;
+  int recoveries_ = 0;
   FootstepPlan last_, none_;
 };
 
@@ -203,6 +209,7 @@ TEST(NavigationEnv, LosingTheFootstepMidEpisodeIsAFallForTheLipWalker) {
   EXPECT_EQ(env.result().outcome, Outcome::kFall);
   EXPECT_EQ(env.result().steps, 3);
   EXPECT_EQ(env.result().fallback_touchdowns, 0);
+  EXPECT_EQ(controller.recoveries(), 0);  // no capture step either (Recovery is for physical walkers)
 }
 
 TEST(NavigationEnv, APhysicalWalkerWalksTheLastFeasiblePlanUntilItRunsOut) {
@@ -210,6 +217,7 @@ TEST(NavigationEnv, APhysicalWalkerWalksTheLastFeasiblePlanUntilItRunsOut) {
   FallsPhysically walker;
   EpisodeParams episode;
   episode.record_trace = true;
+  episode.recovery = Recovery::kLastPlan;
   NavigationEnv env(controller, walker, episode);
   env.Reset(OneDisc(), 1);
   env.Step(kStraight);
@@ -229,6 +237,27 @@ TEST(NavigationEnv, APhysicalWalkerWalksTheLastFeasiblePlanUntilItRunsOut) {
   EXPECT_EQ(env.result().steps, 5);
   ASSERT_EQ(env.result().trace.steps.size(), 5u);
   EXPECT_DOUBLE_EQ(env.result().trace.steps[3].turn_rate, plan.turn_rates[2]);
+}
+
+// Recovery::kCapture (the default): with no usable plan, a physical walker takes the
+// controller's capture step, re-solved at every period, and walks on past the last plan (the
+// LIP walker falls there: LosingTheFootstepMidEpisodeIsAFallForTheLipWalker).
+TEST(NavigationEnv, APhysicalWalkerTakesCaptureStepsWhereNoPlanIsFeasible) {
+  ASSERT_EQ(EpisodeParams().recovery, Recovery::kCapture);
+  FootstepsRunOut controller(2);
+  FallsPhysically walker;
+  NavigationEnv env(controller, walker);
+  env.Reset(OneDisc(), 1);
+  for (int step = 0; step < 8; ++step) {
+    const Eigen::Vector2d stance = env.walker_state().stance_foot;
+    const StepResult& result = env.Step(kStraight);
+    ASSERT_EQ(result.outcome, Outcome::kRunning) << step;
+    EXPECT_GT((env.walker_state().stance_foot - stance).norm(), 0.05) << step;  // a new footstep each step
+  }
+  EXPECT_EQ(env.result().fallback_steps, 6);
+  EXPECT_EQ(env.result().fallback_touchdowns, 6);
+  EXPECT_EQ(controller.recoveries(), 6 * 8);  // every period of the six steps without a plan
+  EXPECT_GT(env.walker_state().com.position.x(), 1.5);  // still walking toward the goal
 }
 
 TEST(NavigationEnv, TimeOutTruncatesWithItsPenaltyAndAnEndedEpisodeStaysEnded) {

@@ -45,14 +45,16 @@ StatusOr<std::vector<GaitRun>> RunGaitCheck(const GaitCheckParams& params, const
       run.seed = static_cast<uint64_t>(seed);
       double previous_heading = walker.state().heading;
       Eigen::Vector2d previous = walker.state().com.position;
-      // A touchdown without a feasible re-solve walks the last usable plan on, as in a MuJoCo
-      // navigation episode (NavigationEnv); the run falls once that plan has no footstep left.
+      // Without a feasible re-solve the walker takes the LMPC's capture step or walks the last
+      // usable plan on, as in a MuJoCo navigation episode (NavigationEnv, params.recovery); with
+      // neither the run falls.
       PlanFallback fallback;
+      FootstepPlan capture;
       for (int step = 0; step < steps && !run.fell; ++step) {
         Eigen::Vector2d footstep = walker.state().stance_foot;
         double next_turn_rate = turn_rate;
         const bool has_fallback = fallback.available();
-        bool usable = false, planned = false;
+        bool usable = false, planned = false, recovered = false;
         for (int p = 0; p < periods; ++p) {
           const WalkerState& now = walker.state();
           FootstepInput input;
@@ -68,6 +70,11 @@ StatusOr<std::vector<GaitRun>> RunGaitCheck(const GaitCheckParams& params, const
             next_turn_rate = plan.turn_rates[0];
             walker.Plan(footstep, next_turn_rate);
             fallback.Remember(plan);
+          } else if (params.recovery == Recovery::kCapture && lmpc.Recover(input, &capture)) {
+            recovered = true;
+            footstep = capture.footsteps[0];
+            next_turn_rate = capture.turn_rates[0];
+            walker.Plan(footstep, next_turn_rate);
           } else if (p == 0 && has_fallback) {
             footstep = fallback.footstep();
             next_turn_rate = fallback.turn_rate();
@@ -83,7 +90,7 @@ StatusOr<std::vector<GaitRun>> RunGaitCheck(const GaitCheckParams& params, const
           }
         }
         if (!usable) ++run.infeasible_touchdowns;
-        if (!usable && !planned && !has_fallback) run.fell = true;  // no footstep at all
+        if (!usable && !planned && !recovered && !has_fallback) run.fell = true;  // no footstep at all
         fallback.Advance();
         if (!run.fell && !walker.Touchdown(footstep, next_turn_rate)) run.fell = true;
       }

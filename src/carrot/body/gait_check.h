@@ -9,6 +9,7 @@
 #include "carrot/core/angles.h"
 #include "carrot/core/status.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/sim/navigation_env.h"
 
 namespace carrot {
 
@@ -20,13 +21,14 @@ struct GaitCheckParams {
   int seeds = 10;
   double push_probability = 0.25;  // per step
   double push_magnitude = 0.1;     // velocity impulse, m/s (about 48 N for 0.1 s on the 48 kg body)
+  Recovery recovery = EpisodeParams().recovery;  // without a feasible footstep, as in a navigation episode
 };
 
 struct GaitRun {
   std::string mode;               // "straight" or "turn"
   uint64_t seed = 0;
   bool fell = false;               // the body fell (torso height or tilt, docs/mujoco.md)
-  int infeasible_touchdowns = 0;   // touchdowns whose last LMPC solve had no footstep (the last usable plan was walked)
+  int infeasible_touchdowns = 0;   // touchdowns whose last LMPC solve had no footstep (a capture step or the last plan was walked)
   double walked_s = 0.0;          // simulated time before the end or the fall, s
   double distance_m = 0.0;        // CoM path length, m
   double mean_speed = 0.0;        // m/s

@@ -152,6 +152,7 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--walker", o->walker,
                       "walker: lip (embedded LIP simulator) or mujoco (full-body biped in MuJoCo, docs/mujoco.md)");
   AddWalkerOptions(*command, &o->walker_options);
+  AddRecoveryOption(*command, &o->walker_options);
   command->add_option("--frames", o->frames,
                       "--walker mujoco: also render the first scenario's trial-0 episode offscreen, PNG frames into this folder");
   command->add_option("--frame-period", o->frame_period, "with --frames: simulated seconds between frames (default 0.1)")
@@ -227,6 +228,7 @@ void AddRunCommand(CLI::App& app) {
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.episode.perception = o->perception;
     request.episode.action_latency = o->action_latency;
+    request.episode.recovery = ResolveRecovery(o->walker_options);
     request.reward.variant = o->reward;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;
     if (!o->frames.empty() && o->walker != "mujoco") Fail("run: --frames needs --walker mujoco");

@@ -43,10 +43,26 @@ void AddWalkerOptions(CLI::App& command, WalkerOptions* walker) {
                      "--walker mujoco: YAML file of controller settings (keys: docs/mujoco.md, or gait-check --print-walker-config)");
 }
 
+void AddRecoveryOption(CLI::App& command, WalkerOptions* walker) {
+  command
+      .add_option("--recovery", walker->recovery,
+                  std::string("--walker mujoco: where the LMPC has no feasible footstep, take a capture step (capture) or "
+                              "walk the last feasible plan on (last-plan); default ") +
+                      RecoveryName(EpisodeParams().recovery) + " (docs/mujoco.md)")
+      ->check(CLI::IsMember({RecoveryName(Recovery::kCapture), RecoveryName(Recovery::kLastPlan)}));
+}
+
+Recovery ResolveRecovery(const WalkerOptions& walker) {
+  if (walker.recovery == RecoveryName(Recovery::kCapture)) return Recovery::kCapture;
+  if (walker.recovery == RecoveryName(Recovery::kLastPlan)) return Recovery::kLastPlan;
+  return EpisodeParams().recovery;
+}
+
 void RequireMujocoForWalkerOptions(const std::string& command, const std::string& walker, const WalkerOptions& options) {
   if (walker == "mujoco") return;
   if (!options.model.empty()) Fail(command + ": --model needs --walker mujoco");
   if (!options.config.empty()) Fail(command + ": --walker-config needs --walker mujoco");
+  if (!options.recovery.empty()) Fail(command + ": --recovery needs --walker mujoco (the LIP walker falls there, SPEC 7)");
 }
 
 MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker) {
@@ -63,6 +79,7 @@ MujocoWalkerParams ResolveWalkerParams(const WalkerOptions& walker) {
 void AppendWalkerArguments(const WalkerOptions& walker, std::vector<std::string>* argv) {
   if (!walker.model.empty()) argv->insert(argv->end(), {"--model", walker.model});
   if (!walker.config.empty()) argv->insert(argv->end(), {"--walker-config", walker.config});
+  if (!walker.recovery.empty()) argv->insert(argv->end(), {"--recovery", walker.recovery});
 }
 
 std::string PythonInterpreter() {

@@ -6,6 +6,7 @@
 #include "carrot/body/mujoco_walker.h"
 #include "carrot/planners/rrt_expert.h"
 #include "carrot/rl/reward.h"
+#include "carrot/sim/navigation_env.h"
 
 namespace carrot::cli {
 
@@ -22,10 +23,15 @@ void AddRewardOption(CLI::App& command, RewardVariant* variant, const std::strin
 
 // --model and --walker-config of the MuJoCo walker, shared by `run`, `evaluate` and `gait-check`.
 struct WalkerOptions {
-  std::string model;   // MJCF file
-  std::string config;  // YAML settings (body/walker_config.h)
+  std::string model;     // MJCF file
+  std::string config;    // YAML settings (body/walker_config.h)
+  std::string recovery;  // "capture" or "last-plan" (sim/navigation_env.h's Recovery); empty: the default
 };
 void AddWalkerOptions(CLI::App& command, WalkerOptions* walker);
+// --recovery, for the commands that walk episodes (run, evaluate).
+void AddRecoveryOption(CLI::App& command, WalkerOptions* walker);
+// The recovery `walker` names, else EpisodeParams' default.
+Recovery ResolveRecovery(const WalkerOptions& walker);
 // Fails when --model or --walker-config is given for another walker than mujoco.
 void RequireMujocoForWalkerOptions(const std::string& command, const std::string& walker, const WalkerOptions& options);
 // The defaults, then the settings file, then --model; a bad file fails with its own error.

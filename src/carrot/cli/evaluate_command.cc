@@ -118,6 +118,7 @@ nlohmann::json RunSettings(const EvaluateOptions& o, const Evaluation& e) {
                              {"walker", o.walker},
                              {"model", o.walker_options.model},  // empty unless --walker mujoco
                              {"walker_config", o.walker_options.config},
+                             {"recovery", o.walker == "mujoco" ? RecoveryName(ResolveRecovery(o.walker_options)) : ""},
                              {"trials", o.trials},
                              {"seed", o.seed},
                              {"max_steps", o.max_steps},
@@ -137,7 +138,7 @@ void RecordRunSettings(const EvaluateOptions& o, const Evaluation& e) {
     const nlohmann::json before = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
     if (before.is_discarded() || !before.is_object()) Fail(path.string() + ": not a JSON object");
     const std::string advice = "; rerun without --resume or use another --out";
-    for (const char* key : {"walker", "model", "walker_config", "trials", "seed", "max_steps", "reward"}) {
+    for (const char* key : {"walker", "model", "walker_config", "recovery", "trials", "seed", "max_steps", "reward"}) {
       if (before.contains(key) && before[key] != settings[key])
         Fail("evaluate --resume: " + path.string() + ": " + key + " was " + before[key].dump() + ", now " +
              settings[key].dump() + advice);
@@ -378,6 +379,7 @@ each at several levels (docs/evaluation.md, "Robustness").)");
   command->add_option("--threads", o->threads, "worker threads per run (default: all cores)");
   command->add_option("--walker", o->walker, "walker: lip (embedded LIP simulator) or mujoco (full-body biped, docs/mujoco.md)");
   AddWalkerOptions(*command, &o->walker_options);
+  AddRecoveryOption(*command, &o->walker_options);
   command->add_option("--max-steps", o->max_steps, "time-out in walking steps (default 150 = 60 s)")->check(CLI::Range(1, 100000));
   AddRewardOption(*command, &o->reward, "reward every method is scored with");
   command->add_option("--reference", o->reference, "method the time ratios divide by (default sac-demo)");
@@ -400,6 +402,7 @@ each at several levels (docs/evaluation.md, "Robustness").)");
     evaluation.machine = MachineDescription();
     evaluation.command = command_line;
     evaluation.walker = o->walker;
+    evaluation.recovery = ResolveRecovery(o->walker_options);
     evaluation.reward = o->reward;
     RequireMujocoForWalkerOptions("evaluate", o->walker, o->walker_options);
     ResolveWalkerParams(o->walker_options);  // a bad settings file fails here, once

@@ -34,6 +34,7 @@ void AddGaitCheckCommand(CLI::App& app) {
   command->add_option("--push-magnitude", o->gait.push_magnitude, "velocity impulse of a push, m/s (default 0.1)")
       ->check(CLI::NonNegativeNumber);
   AddWalkerOptions(*command, &o->walker);
+  AddRecoveryOption(*command, &o->walker);
   command->add_flag("--print-walker-config", o->print_config,
                     "print the walker's settings (defaults, or those of --walker-config) as YAML and exit");
   command->add_flag("--json", o->json, "print one JSON object on stdout");
@@ -43,6 +44,7 @@ void AddGaitCheckCommand(CLI::App& app) {
       std::cout << MujocoWalkerConfigYaml(walker);
       return;
     }
+    o->gait.recovery = ResolveRecovery(o->walker);
     auto runs = RunGaitCheck(o->gait, walker, LmpcParams{}, o->modes);
     if (!runs.ok()) Fail(runs.status().message());
     int falls = 0;

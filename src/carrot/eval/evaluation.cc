@@ -221,6 +221,7 @@ std::string EvaluationJson(const Evaluation& e) {
   json["machine"] = e.machine;
   json["command"] = e.command;
   json["walker"] = e.walker;
+  if (e.walker != "lip") json["recovery"] = RecoveryName(e.recovery);
   json["reward"] = RewardVariantName(e.reward);
   json["trials"] = e.trials;
   json["seed"] = e.seed;
@@ -332,10 +333,18 @@ std::string EvaluationMarkdown(const Evaluation& e) {
 
   if (e.walker != "lip") {
     out << "\n## LMPC misses in the full-body walker\n\n";
-    out << "Its falls are physical (docs/mujoco.md): at a step whose first re-solve finds no footstep the swing "
-           "heads for the last usable plan's next footstep, and a touchdown whose last re-solve finds none lands "
-           "there; the episode falls only once that plan has no footstep left or the body falls.\n\n";
-    out << "| method | suite | infeasible solves | steps begun on the last plan | touchdowns on the last plan | falls |\n"
+    if (e.recovery == Recovery::kCapture) {
+      out << "Its falls are physical (docs/mujoco.md, \"Recovery\"): at a re-solve that finds no footstep the "
+             "walker takes the LMPC's capture step (every leg-reach and obstacle row kept, the walking-velocity "
+             "rows violated by the least it can), re-solved at every period until a plan is feasible again; the "
+             "episode falls only when the body falls.\n\n";
+    } else {
+      out << "Its falls are physical (docs/mujoco.md, \"Recovery\"): at a step whose first re-solve finds no "
+             "footstep the swing heads for the last usable plan's next footstep, and a touchdown whose last "
+             "re-solve finds none lands there; the episode falls only once that plan has no footstep left or the "
+             "body falls (`--recovery last-plan`).\n\n";
+    }
+    out << "| method | suite | infeasible solves | steps that recovered | touchdowns without a feasible plan | falls |\n"
            "|---|---|---|---|---|---|\n";
     for (const auto& r : e.results) {
       if (!r.ok()) continue;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "carrot/eval/metrics.h"
+#include "carrot/sim/navigation_env.h"
 #include "carrot/world/scenario.h"
 
 namespace carrot {
@@ -58,6 +59,7 @@ struct Evaluation {
   std::string date;
   std::string machine;
   std::string walker = "lip";
+  Recovery recovery = EpisodeParams().recovery;  // full-body walkers without a feasible footstep
   RewardVariant reward = RewardVariant::kNormalised;  // the variant every method is scored with
   std::string reference = "sac-demo";  // time ratios are T_method / T_reference
   std::string command;

@@ -38,7 +38,7 @@ struct Summary {
   int plan_calls = 0;
   int solves_relaxed = 0;
   int solves_infeasible = 0;
-  int fallback_steps = 0;            // full-body walkers: steps begun on the last usable plan
+  int fallback_steps = 0;            // full-body walkers: steps that recovered (EpisodeResult)
   int fallback_touchdowns = 0;       // and touchdowns on it (EpisodeResult): recovered touchdowns
   double recovered_touchdowns_per_episode = 0.0;  // fallback_touchdowns / episodes
   // The success the episodes would have under the LIP walker's rule (SPEC 7: a touchdown without

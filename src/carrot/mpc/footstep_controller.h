@@ -97,6 +97,16 @@ class FootstepController {
   virtual void Reset() = 0;
   virtual int horizon() const = 0;
   virtual const FootstepPlan& Solve(const FootstepInput& input) = 0;
+  // A capture step for a walker whose falls are physical, when the last Solve found no usable
+  // plan (docs/mujoco.md, "Recovery"): footsteps that keep every leg-reach and obstacle row of
+  // Solve's problem and bring the walking velocities back toward their bounds by the least
+  // violation. Its status is never usable: it is not a plan SPEC 5 admits. Returns false when the
+  // controller has no such step (the walker then walks its last usable plan on).
+  virtual bool Recover(const FootstepInput& input, FootstepPlan* out) {
+    (void)input;
+    (void)out;
+    return false;
+  }
   // The obstacle half-planes of the last Solve, for traces and viewers (none for controllers
   // whose obstacle constraints are not half-planes).
   virtual void LastHalfPlanes(std::vector<CbfHalfPlane>* out) const { out->clear(); }

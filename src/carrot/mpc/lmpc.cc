@@ -52,6 +52,7 @@ Lmpc::Lmpc(const LmpcParams& params, const LipParams& lip) : params_(params), li
   solver_ = MakeAlglibQpSolver(params_.solver);
   if (params_.active_set_shortcut) solver_ = MakeActiveSetShortcut(std::move(solver_));
   relaxed_solver_ = MakeAlglibQpSolver(params_.solver);
+  recovery_solver_ = MakeAlglibQpSolver(params_.solver);
   problem_.Resize(2 * params_.horizon + 1, 4 * params_.horizon + 16 * params_.horizon);
   in_range_.reserve(64);
   Reset();
@@ -363,6 +364,62 @@ void Lmpc::SolvePerObstacle(const FootstepInput& input, double velocity_margin, 
     }
   }
   // Kept: the shared answer (kinematics hold, every obstacle counted as relaxed).
+}
+
+bool Lmpc::Recover(const FootstepInput& input, FootstepPlan* out) {
+  const auto begin = std::chrono::steady_clock::now();
+  const int steps = params_.horizon;
+  FootstepPlan plan;
+  BuildProblem(input, &recovery_base_, &plan, 0.0, SlackLayout::kPerObstacle);
+  // The start: the rollout (every footstep within reach), each obstacle slack the least its rows need.
+  recovery_solution_.setZero(recovery_base_.variables());
+  RolloutWarmStart(input, plan, 0, recovery_base_, &recovery_solution_);
+
+  // Each walking-velocity row lower <= a z <= upper (rows 4k and 4k + 1) becomes the pair
+  // a z + e >= lower and a z - e <= upper with its own e >= 0, paid at the exact-penalty weight.
+  const int base_variables = recovery_base_.variables(), base_rows = recovery_base_.rows;
+  const int soft = 2 * steps;
+  QpProblem& problem = recovery_problem_;
+  problem.Resize(base_variables + soft, base_rows + soft);
+  problem.rows = base_rows + soft;
+  problem.hessian.setZero();
+  problem.hessian.topLeftCorner(base_variables, base_variables) = recovery_base_.hessian;
+  problem.gradient.head(base_variables) = recovery_base_.gradient;
+  problem.variable_lower.head(base_variables) = recovery_base_.variable_lower;
+  problem.variable_upper.head(base_variables) = recovery_base_.variable_upper;
+  problem.constraints.setZero();
+  problem.constraints.topLeftCorner(base_rows, base_variables) = recovery_base_.constraints.topRows(base_rows);
+  problem.lower.head(base_rows) = recovery_base_.lower.head(base_rows);
+  problem.upper.head(base_rows) = recovery_base_.upper.head(base_rows);
+  recovery_solution_.conservativeResize(base_variables + soft);
+  for (int i = 0; i < soft; ++i) {
+    const int row = 4 * (i / 2) + i % 2, pair = base_rows + i, slack = base_variables + i;
+    problem.constraints.row(pair) = problem.constraints.row(row);
+    problem.constraints(row, slack) = 1.0;
+    problem.constraints(pair, slack) = -1.0;
+    problem.lower(pair) = -kInf;
+    problem.upper(pair) = problem.upper(row);
+    problem.upper(row) = kInf;
+    problem.hessian(slack, slack) = params_.slack_regularisation;
+    problem.gradient(slack) = params_.recovery_velocity_penalty;
+    problem.variable_lower(slack) = 0.0;
+    problem.variable_upper(slack) = kInf;
+    const double value = recovery_base_.constraints.row(row).head(base_variables).dot(recovery_solution_.head(base_variables));
+    recovery_solution_(slack) = std::max({0.0, recovery_base_.lower(row) - value, value - recovery_base_.upper(row)});
+  }
+
+  const QpResult result = recovery_solver_->Solve(problem, /*warm_start=*/true, &recovery_solution_);
+  const bool answered = result.status == QpStatus::kSolved ||
+                        (result.status == QpStatus::kNotConverged &&
+                         problem.MaxViolation(recovery_solution_) <= params_.feasibility_tolerance);
+  if (!answered) return false;
+  const Eigen::VectorXd z = recovery_solution_.head(base_variables);
+  Evaluate(recovery_base_, z, &plan);  // max_violation: the walking-velocity rows' violation
+  plan.status = FootstepStatus::kInfeasible;
+  plan.iterations = result.iterations;
+  plan.solve_time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count();
+  *out = plan;
+  return true;
 }
 
 FootstepStatus Lmpc::Classify(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z,

@@ -40,6 +40,10 @@ struct LmpcParams {
   // the state the next step starts from keeps room inside SPEC 5's bounds; when the tightened
   // problem has no solution, the solve is repeated with SPEC 5's bounds. Never looser than SPEC 5.
   double velocity_margin = 0.0;
+  // Recover (ours, full-body walkers only): exact-penalty weight on each walking-velocity row's
+  // violation, per m/s. Below the obstacle slack's weight, so a capture step never buys speed
+  // back with clearance.
+  double recovery_velocity_penalty = 100.0;
 };
 
 // Where the obstacle rows get their slack: one shared by every obstacle (2N + 1 variables), or
@@ -56,6 +60,11 @@ class Lmpc final : public FootstepController {
   int horizon() const override { return params_.horizon; }
   const FootstepPlan& Solve(const FootstepInput& input) override;
   void LastHalfPlanes(std::vector<CbfHalfPlane>* out) const override;
+  // The capture step (FootstepController::Recover): Solve's problem with one slack per obstacle
+  // and one more per walking-velocity row (maneuverability included), the leg-reach rows kept
+  // hard. It always has an answer (every footstep under its CoM is reachable); `out->max_violation`
+  // is the largest walking-velocity violation its footsteps leave, m/s.
+  bool Recover(const FootstepInput& input, FootstepPlan* out) override;
 
   // Builds the QP for `input` without solving it (for tests and the IPOPT reference).
   // `velocity_margin` tightens the walking-velocity rows (LmpcParams::velocity_margin).
@@ -104,8 +113,9 @@ class Lmpc final : public FootstepController {
   mutable std::vector<BoundaryPoint> in_range_;  // scratch of BuildProblem, reused across calls
   std::unique_ptr<QpSolver> solver_;           // the shared-slack problem, warm-started from solve to solve
   std::unique_ptr<QpSolver> relaxed_solver_;   // the per-obstacle problem
-  QpProblem problem_, relaxed_problem_;
-  Eigen::VectorXd solution_, relaxed_solution_;
+  std::unique_ptr<QpSolver> recovery_solver_;  // Recover's problem
+  QpProblem problem_, relaxed_problem_, recovery_base_, recovery_problem_;
+  Eigen::VectorXd solution_, relaxed_solution_, recovery_solution_;
   Eigen::VectorXd rollout_;  // scratch for the alternative warm start
   SlackLayout last_layout_ = SlackLayout::kShared;
   bool has_solution_ = false;

@@ -24,6 +24,14 @@ constexpr uint64_t kNoiseStream = 0x6e6f697365ULL;  // the perception noise's ow
 
 }  // namespace
 
+const char* RecoveryName(Recovery recovery) {
+  switch (recovery) {
+    case Recovery::kLastPlan: return "last-plan";
+    case Recovery::kCapture: return "capture";
+  }
+  return "unknown";
+}
+
 void SetWalkerState(const WalkerState& state, FootstepInput* input) {
   input->com = state.com;
   input->heading = state.heading;
@@ -246,6 +254,8 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
   bool collided = false, reached = false, planned = false;
   const bool physical = walker_.falls_physically();
   const bool has_fallback = physical && fallback_.available();
+  const bool captures = physical && episode_.recovery == Recovery::kCapture;
+  bool recovered = false;  // a capture step was walked in this step
 
   for (int p = 0; p < periods_ && !collided && !reached; ++p) {
     const WalkerState& now = walker_.state();
@@ -272,6 +282,12 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
       next_turn_rate = plan.turn_rates[0];
       walker_.Plan(footstep, next_turn_rate);
       if (physical) fallback_.Remember(walked);
+    } else if (captures && controller_.Recover(input, &recovery_)) {
+      footstep = mislocalised ? Actual(recovery_.footsteps[0]) : recovery_.footsteps[0];
+      next_turn_rate = recovery_.turn_rates[0];
+      walker_.Plan(footstep, next_turn_rate);
+      if (!recovered) ++result_.fallback_steps;
+      recovered = true;
     } else if (p == 0 && has_fallback) {
       footstep = fallback_.footstep();
       next_turn_rate = fallback_.turn_rate();
@@ -318,7 +334,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
     outcome = Outcome::kCollision;
   } else if (reached) {
     outcome = Outcome::kSuccess;
-  } else if (!IsUsable(last_status) && !(physical && (planned || has_fallback))) {
+  } else if (!IsUsable(last_status) && !(physical && (planned || has_fallback || recovered))) {
     outcome = Outcome::kFall;  // at touchdown no footstep satisfies the kinematic constraints
   } else if (!walker_.Touchdown(footstep, next_turn_rate)) {
     outcome = Outcome::kFall;  // the walker's own fall (a full body: torso height or tilt)

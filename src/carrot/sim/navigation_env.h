@@ -34,6 +34,17 @@ struct PerceptionNoise {
   bool mislocalised() const { return position_std > 0.0 || heading_std > 0.0; }
 };
 
+// What a walker whose falls are physical (Walker::falls_physically) does in a step where the
+// footstep controller finds no usable plan (docs/mujoco.md, "Recovery"). The LIP walker falls
+// there under either (SPEC 7).
+enum class Recovery {
+  kLastPlan,  // walk the last usable plan's next footstep
+  // The controller's capture step (FootstepController::Recover), re-solved at every period from
+  // the measured state; the last usable plan where the controller has none.
+  kCapture,
+};
+const char* RecoveryName(Recovery recovery);  // "last-plan", "capture"
+
 struct EpisodeParams {
   int max_steps = 150;            // T_max: 150 steps = 60 s (SPEC 7)
   double goal_tolerance = 0.3;    // success when the CoM is this close to the goal, m
@@ -46,6 +57,7 @@ struct EpisodeParams {
   // Walking steps between a planner's command and the step that walks it (0: the same step). Until
   // the first command is that old, the first one is walked.
   int action_latency = 0;
+  Recovery recovery = Recovery::kCapture;  // full-body walkers only
 };
 
 // The scalar part of the state, in this order (SI units, world frame).
@@ -174,9 +186,10 @@ struct EpisodeResult {
   int solves_infeasible = 0;
   int solves_failed = 0;
   int solves_not_converged = 0;  // feasible, re-checked, but the QP stopped at its iteration limit
-  // Walkers whose falls are physical (Walker::falls_physically): steps whose swing began toward
-  // the last usable plan's footstep (no footstep at the step's first re-solve), and touchdowns on
-  // it (none at the last re-solve either).
+  // Walkers whose falls are physical (Walker::falls_physically): steps in which the walker
+  // recovered (a capture step at some re-solve, or, with Recovery::kLastPlan, a swing begun toward
+  // the last usable plan's footstep because the first re-solve found none), and touchdowns
+  // without a usable plan at the last re-solve.
   int fallback_steps = 0;
   int fallback_touchdowns = 0;
   double solve_us_mean = 0.0;
@@ -252,6 +265,7 @@ class NavigationEnv {
   bool first_step_ = true;
   double solve_us_sum_ = 0.0;
   PlanFallback fallback_;  // walkers whose falls are physical only
+  FootstepPlan recovery_;  // the controller's last capture step (Recovery::kCapture)
 
   // Disturbances of perception and timing (EpisodeParams::perception, action_latency).
   DeterministicRng noise_rng_{0};
