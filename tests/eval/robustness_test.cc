@@ -133,6 +133,9 @@ TEST(Robustness, JsonHasOneRowPerMethodDisturbanceAndLevel) {
   EXPECT_NE(md.find("| sac-demo | 60.0 / 0 / 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("below undisturbed |"), std::string::npos) << md;
   EXPECT_NE(md.find("up to 0.05 |"), std::string::npos) << md;
+  EXPECT_FALSE(json.contains("recovery"));  // the LIP walker has none
+  r.walker = "mujoco";
+  EXPECT_EQ(nlohmann::json::parse(RobustnessJson(r))["recovery"], "capture");
 }
 
 }  // namespace

@@ -288,6 +288,7 @@ void RunRobustness(const EvaluateOptions& o, const Evaluation& evaluation) {
   robustness.machine = evaluation.machine;
   robustness.suite = suite.name;
   robustness.walker = o.walker;
+  robustness.recovery = ResolveRecovery(o.walker_options);
   robustness.trials = o.trials;
   robustness.seed = o.seed;
   robustness.disturbances = kinds;

@@ -153,6 +153,7 @@ std::string RobustnessJson(const Robustness& r) {
                          {"methods", r.methods},
                          {"push_probability", kPushProbability},
                          {"heading_error_per_metre", kHeadingErrorPerMetre}};
+  if (r.walker != "lip") json["recovery"] = RecoveryName(r.recovery);
   json["disturbances"] = nlohmann::json::array();
   for (const auto& name : r.disturbances) {
     const DisturbanceSweep* sweep = FindDisturbance(name);

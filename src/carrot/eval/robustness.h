@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "carrot/eval/metrics.h"
+#include "carrot/sim/navigation_env.h"
 
 namespace carrot {
 
@@ -43,7 +44,7 @@ inline constexpr double kHeadingErrorPerMetre = 0.698;  // rad of heading std pe
 enum class CollisionCause {
   kVerified,        // every solve verified optimal without slack: the disturbance acted between solves or on a wrong pose
   kSlack,           // an obstacle constraint used its slack
-  kNoVerifiedPlan,  // a solve was infeasible, failed or stopped at its iteration limit, or the walker walked on an old plan
+  kNoVerifiedPlan,  // a solve was infeasible, failed or stopped at its iteration limit, or the walker walked on an old plan or a capture step
 };
 const char* CollisionCauseName(CollisionCause cause);
 CollisionCause CauseOfCollision(const EpisodeResult& episode);
@@ -72,6 +73,7 @@ struct Robustness {
   std::string machine;
   std::string suite;
   std::string walker = "lip";
+  Recovery recovery = EpisodeParams().recovery;  // full-body walkers without a feasible footstep
   int trials = 4;
   uint64_t seed = 1;
   std::vector<std::string> methods;
