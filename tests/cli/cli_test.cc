@@ -387,6 +387,20 @@ TEST(Cli, EvaluateWritesEveryArtefactAndReportsAFailedMethod) {
   const CommandResult walker = RunCarrot(again + " --trials 1 --walker mujoco", true);
   EXPECT_NE(walker.exit_code, 0);
   EXPECT_NE(walker.output.find("walker was \"lip\", now \"mujoco\""), std::string::npos) << walker.output;
+  // A full-body evaluation recorded before --recovery existed walked the last plan on: resuming it
+  // under the capture step would mix the two.
+  const auto old_body = std::filesystem::path(testing::TempDir()) / "old-mujoco-evaluation";
+  std::filesystem::create_directories(old_body);
+  {
+    std::ofstream settings(old_body / "settings.json");
+    settings << R"({"format": "carrot-evaluation-settings", "walker": "mujoco", "model": "", "walker_config": "", "trials": 1, "seed": 1})";
+  }
+  const std::string old_resume = "evaluate --suite " + (root / "suite").string() +
+                                 " --methods lmpc --reference lmpc --no-figures --walker mujoco --trials 1 --resume --out " +
+                                 old_body.string();
+  const CommandResult mixed = RunCarrot(old_resume, true);
+  EXPECT_NE(mixed.exit_code, 0);
+  EXPECT_NE(mixed.output.find("recovery was \"last-plan\", now \"capture\""), std::string::npos) << mixed.output;
 
   // Bad input: one line naming the problem, non-zero exit.
   const CommandResult bad = RunCarrot("evaluate --suite no/such --out " + out.string(), true);

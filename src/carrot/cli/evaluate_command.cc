@@ -135,8 +135,11 @@ void RecordRunSettings(const EvaluateOptions& o, const Evaluation& e) {
   nlohmann::json settings = RunSettings(o, e);
   if (o.resume && fs::is_regular_file(path)) {
     std::ifstream file(path);
-    const nlohmann::json before = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
+    nlohmann::json before = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
     if (before.is_discarded() || !before.is_object()) Fail(path.string() + ": not a JSON object");
+    // Full-body runs recorded before --recovery existed walked the last plan on.
+    if (!before.contains("recovery") && before.value("walker", "") == "mujoco")
+      before["recovery"] = RecoveryName(Recovery::kLastPlan);
     const std::string advice = "; rerun without --resume or use another --out";
     for (const char* key : {"walker", "model", "walker_config", "recovery", "trials", "seed", "max_steps", "reward"}) {
       if (before.contains(key) && before[key] != settings[key])
