@@ -131,7 +131,9 @@ TEST(MujocoWalker, WalksThroughAnInfeasibleTouchdownToTheGoalUnderEitherRecovery
     EXPECT_EQ(env.result().outcome, Outcome::kSuccess) << RecoveryName(recovery);
     EXPECT_GE(env.result().fallback_steps, 1) << RecoveryName(recovery);
     EXPECT_GE(env.result().solves_infeasible, env.result().fallback_touchdowns) << RecoveryName(recovery);
-    if (recovery == Recovery::kLastPlan) EXPECT_GE(env.result().fallback_touchdowns, 1);
+    if (recovery == Recovery::kLastPlan) {
+      EXPECT_GE(env.result().fallback_touchdowns, 1);
+    }
     EXPECT_FALSE(walker->fallen()) << RecoveryName(recovery);
   }
 }

@@ -504,7 +504,9 @@ TEST(Lmpc, RecoverTakesTheLeastViolatingReachableStepPastTheFeasibleSet) {
     EXPECT_NEAR(violation, capture.max_violation, 1e-6);
     EXPECT_GT(violation, 0.0);
     EXPECT_GE(violation, last_violation - 1e-6) << "vy " << vy;
-    if (infeasible == 1) EXPECT_LT(violation, 0.05);  // just past the edge: a little
+    if (infeasible == 1) {
+      EXPECT_LT(violation, 0.05);  // just past the edge: a little
+    }
     last_violation = violation;
     // The first footstep goes as far out as the leg reaches, to catch the sway.
     const LipModel lip;

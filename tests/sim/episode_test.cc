@@ -209,8 +209,12 @@ TEST(Episode, TrajectoryFileKeepsGridsPlansAndHalfPlanes) {
     EXPECT_EQ(solves["half_planes"][j].size(), static_cast<size_t>(solves["obstacles"][j].get<int>()));
     const int relaxed = solves["relaxed_obstacles"][j].get<int>();
     EXPECT_LE(relaxed, solves["obstacles"][j].get<int>());
-    if (solves["status"][j] == "optimal") EXPECT_EQ(relaxed, 0) << j;
-    if (solves["status"][j] == "obstacle_relaxed") EXPECT_GT(relaxed, 0) << j;
+    if (solves["status"][j] == "optimal") {
+      EXPECT_EQ(relaxed, 0) << j;
+    }
+    if (solves["status"][j] == "obstacle_relaxed") {
+      EXPECT_GT(relaxed, 0) << j;
+    }
     for (const auto& plane : solves["half_planes"][j]) {
       const Eigen::Vector2d point(plane[0], plane[1]), normal(plane[2], plane[3]);
       EXPECT_NEAR(normal.norm(), 1.0, 2e-4);

@@ -43,18 +43,24 @@ void AddWalkerOptions(CLI::App& command, WalkerOptions* walker) {
                      "--walker mujoco: YAML file of controller settings (keys: docs/mujoco.md, or gait-check --print-walker-config)");
 }
 
+namespace {
+constexpr Recovery kRecoveries[] = {Recovery::kCapture, Recovery::kLastPlan};
+}  // namespace
+
 void AddRecoveryOption(CLI::App& command, WalkerOptions* walker) {
+  std::vector<std::string> names;
+  for (const Recovery recovery : kRecoveries) names.push_back(RecoveryName(recovery));
   command
       .add_option("--recovery", walker->recovery,
                   std::string("--walker mujoco: where the LMPC has no feasible footstep, take a capture step (capture) or "
                               "walk the last feasible plan on (last-plan); default ") +
                       RecoveryName(EpisodeParams().recovery) + " (docs/mujoco.md)")
-      ->check(CLI::IsMember({RecoveryName(Recovery::kCapture), RecoveryName(Recovery::kLastPlan)}));
+      ->check(CLI::IsMember(names));
 }
 
 Recovery ResolveRecovery(const WalkerOptions& walker) {
-  if (walker.recovery == RecoveryName(Recovery::kCapture)) return Recovery::kCapture;
-  if (walker.recovery == RecoveryName(Recovery::kLastPlan)) return Recovery::kLastPlan;
+  for (const Recovery recovery : kRecoveries)
+    if (walker.recovery == RecoveryName(recovery)) return recovery;
   return EpisodeParams().recovery;
 }
 

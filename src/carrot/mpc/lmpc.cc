@@ -409,10 +409,7 @@ bool Lmpc::Recover(const FootstepInput& input, FootstepPlan* out) {
   }
 
   const QpResult result = recovery_solver_->Solve(problem, /*warm_start=*/true, &recovery_solution_);
-  const bool answered = result.status == QpStatus::kSolved ||
-                        (result.status == QpStatus::kNotConverged &&
-                         problem.MaxViolation(recovery_solution_) <= params_.feasibility_tolerance);
-  if (!answered) return false;
+  if (!Answered(result, problem, recovery_solution_)) return false;
   const Eigen::VectorXd z = recovery_solution_.head(base_variables);
   Evaluate(recovery_base_, z, &plan);  // max_violation: the walking-velocity rows' violation
   plan.status = FootstepStatus::kInfeasible;
@@ -422,15 +419,17 @@ bool Lmpc::Recover(const FootstepInput& input, FootstepPlan* out) {
   return true;
 }
 
+bool Lmpc::Answered(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z) const {
+  return result.status == QpStatus::kSolved ||
+         (result.status == QpStatus::kNotConverged && problem.MaxViolation(z) <= params_.feasibility_tolerance);
+}
+
 FootstepStatus Lmpc::Classify(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z,
                               const FootstepPlan& plan) const {
   if (result.status == QpStatus::kInfeasible || plan.max_violation > params_.feasibility_tolerance * 100.0) {
     return FootstepStatus::kInfeasible;
   }
-  if (result.status != QpStatus::kSolved &&
-      !(result.status == QpStatus::kNotConverged && problem.MaxViolation(z) <= params_.feasibility_tolerance)) {
-    return FootstepStatus::kSolverFailure;
-  }
+  if (!Answered(result, problem, z)) return FootstepStatus::kSolverFailure;
   // Solved, or stopped early at a point whose every row (obstacle rows included) is re-checked.
   if (plan.slack > params_.slack_tolerance) return FootstepStatus::kObstacleRelaxed;
   return result.status == QpStatus::kSolved ? FootstepStatus::kOptimal : FootstepStatus::kNotConverged;

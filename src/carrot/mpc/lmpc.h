@@ -98,6 +98,9 @@ class Lmpc final : public FootstepController {
                         Eigen::VectorXd* z) const;
   // Fills predicted states, slack and hard-constraint violation of a candidate z of `problem`.
   void Evaluate(const QpProblem& problem, const Eigen::VectorXd& z, FootstepPlan* plan) const;
+  // Whether `result` answered `problem` at z: solved, or stopped early at a point whose every row
+  // holds to the feasibility tolerance.
+  bool Answered(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z) const;
   // The status of an answer of `problem` that `solver` returned as `result`.
   FootstepStatus Classify(const QpResult& result, const QpProblem& problem, const Eigen::VectorXd& z,
                           const FootstepPlan& plan) const;
