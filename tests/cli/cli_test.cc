@@ -438,6 +438,11 @@ TEST(Cli, EvaluateDisturbancesWritesTheRobustnessTableAndFigures) {
   for (const char* figure : {"robustness-push", "robustness-latency"})
     EXPECT_TRUE(IsPng(out / "figures" / (std::string(figure) + ".png"))) << figure;
   EXPECT_NE(ReadText(out / "report.html").find("Robustness"), std::string::npos);
+  EXPECT_EQ(json["uncertainty_clearance"], 2.0);  // the default
+  // Runs made under another uncertainty clearance are not reused.
+  const CommandResult other = RunCarrot(common + " --disturbance-kinds push,latency --resume --uncertainty-clearance 1", true);
+  EXPECT_NE(other.exit_code, 0);
+  EXPECT_NE(other.output.find("uncertainty_clearance was 2.0, now 1.0"), std::string::npos) << other.output;
 
   const CommandResult bad = RunCarrot(common + " --disturbance-kinds push,wind", true);
   EXPECT_NE(bad.exit_code, 0);

@@ -136,6 +136,15 @@ TEST(Robustness, JsonHasOneRowPerMethodDisturbanceAndLevel) {
   EXPECT_FALSE(json.contains("recovery"));  // the LIP walker has none
   r.walker = "mujoco";
   EXPECT_EQ(nlohmann::json::parse(RobustnessJson(r))["recovery"], "capture");
+
+  // The uncertainty clearance is recorded, and said above the localisation table only.
+  EXPECT_EQ(json["uncertainty_clearance"], 2.0);
+  const std::string said = "keep 1.5 x the position std as extra clearance";
+  r.uncertainty_clearance = 1.5;
+  EXPECT_EQ(nlohmann::json::parse(RobustnessJson(r))["uncertainty_clearance"], 1.5);
+  EXPECT_EQ(RobustnessMarkdown(r).find(said), std::string::npos);  // this sweep has no localisation
+  r.disturbances.push_back("localisation");
+  EXPECT_NE(RobustnessMarkdown(r).find(said), std::string::npos);
 }
 
 }  // namespace

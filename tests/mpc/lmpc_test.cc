@@ -44,7 +44,9 @@ double CbfViolation(const FootstepInput& input, const FootstepPlan& plan, const 
   for (const auto& obstacle : *input.obstacles) {
     const BoundaryPoint b = obstacle.HullQuery(input.com.position);
     if (b.signed_distance > p.obstacle_range) continue;
-    auto h = [&](const Eigen::Vector2d& q) { return b.normal.dot(q - b.closest) - p.robot_radius - p.cbf_margin; };
+    auto h = [&](const Eigen::Vector2d& q) {
+      return b.normal.dot(q - b.closest) - p.robot_radius - p.cbf_margin - input.extra_clearance;
+    };
     for (int k = 0; k < plan.horizon; ++k) {
       const double condition = h(plan.predicted[k + 1].position) + (p.cbf_gamma - 1.0) * h(plan.predicted[k].position);
       worst = std::max(worst, -condition);
@@ -228,7 +230,9 @@ TEST(Lmpc, ObstacleTooCloseUsesSlackButKeepsKinematics) {
 // Largest violation of the CBF rows of obstacle `i` (of `input.obstacles`) by a plan, without slack.
 double ObstacleCbfViolation(const FootstepInput& input, const FootstepPlan& plan, const LmpcParams& p, size_t i) {
   const BoundaryPoint b = (*input.obstacles)[i].HullQuery(input.com.position);
-  auto h = [&](const Eigen::Vector2d& q) { return b.normal.dot(q - b.closest) - p.robot_radius - p.cbf_margin; };
+  auto h = [&](const Eigen::Vector2d& q) {
+      return b.normal.dot(q - b.closest) - p.robot_radius - p.cbf_margin - input.extra_clearance;
+    };
   double worst = 0.0;
   for (int k = 0; k < plan.horizon; ++k)
     worst = std::max(worst, -(h(plan.predicted[k + 1].position) + (p.cbf_gamma - 1.0) * h(plan.predicted[k].position)));
@@ -431,6 +435,36 @@ TEST(Lmpc, FreeWalkHeadsForTheTarget) {
   // Lateral sway alternates with the stance foot: right stance ends moving left (+y).
   const LipModel lip;
   EXPECT_GT(plan.predicted[1].velocity.y() * (-StanceSign(input.stance)), 0.0);
+}
+
+// A disc ahead, in the way to the target: the plan keeps the CBF clearance at every step end;
+// an extra clearance moves every half-plane out by that much, and the plan with it.
+TEST(Lmpc, AnExtraClearanceKeepsEveryStepEndThatMuchFurtherFromTheObstacle) {
+  const std::vector<Obstacle> obstacles = {Obstacle::MakeCircle({{1.2, 0.1}, 0.3}).value()};
+  FootstepInput input = WalkingInput(&obstacles);  // the target is behind the disc
+  const BoundaryPoint b = obstacles[0].HullQuery(input.com.position);
+  auto smallest_gap = [&](const FootstepPlan& plan) {  // of the step-end CoM to the disc's half-plane, m
+    double gap = 1e9;
+    for (int k = 1; k <= plan.horizon; ++k) gap = std::min(gap, b.normal.dot(plan.predicted[k].position - b.closest));
+    return gap;
+  };
+  const double extra = 0.1;
+  Lmpc plain, wide;
+  const FootstepPlan near = plain.Solve(input);
+  ASSERT_EQ(near.status, FootstepStatus::kOptimal);
+  const double clearance = plain.params().robot_radius + plain.params().cbf_margin;
+  EXPECT_GE(smallest_gap(near), clearance - 1e-6);
+
+  input.extra_clearance = extra;
+  const FootstepPlan far = wide.Solve(input);
+  ASSERT_EQ(far.status, FootstepStatus::kOptimal);
+  EXPECT_LE(CbfViolation(input, far, wide.params()), 1e-6);
+  EXPECT_GE(smallest_gap(far), clearance + extra - 1e-6);
+  EXPECT_GT(smallest_gap(far), smallest_gap(near) + 0.02);  // the CBF rows act on the plan: it stays back
+  std::vector<CbfHalfPlane> half_planes;
+  wide.LastHalfPlanes(&half_planes);
+  ASSERT_EQ(half_planes.size(), 1u);
+  EXPECT_DOUBLE_EQ(half_planes[0].clearance, clearance + extra);
 }
 
 // The largest step-end velocity of a plan past SPEC 5's bounds shrunk by `margin` (negative: inside).

@@ -500,9 +500,34 @@ TEST(Disturbances, LocalisationErrorMovesWhatThePlannerSeesNotTheWalker) {
   EXPECT_NEAR((step.footstep - expected).norm(), 0.0, 1e-9);
   EXPECT_GT((step.footstep - planned).norm(), 1e-4);
 
+  // The controller keeps 2 of the estimate's 0.1 m std as extra clearance (the default).
+  EXPECT_DOUBLE_EQ(lmpc.last_input.extra_clearance, 2.0 * 0.1);
+
   // A new error is drawn at the next step start.
   const Eigen::Vector2d next_error = env.planner_observation().walker.com.position - env.walker_state().com.position;
   EXPECT_GT((next_error - position_error).norm(), 1e-6);
+}
+
+TEST(Disturbances, TheUncertaintyClearanceScalesWithTheReportedErrorAndIsOffWithoutOne) {
+  for (const double sigmas : {0.0, 1.0, 3.0}) {
+    RecordingLmpc lmpc;
+    LipWalker walker;
+    EpisodeParams params;
+    params.perception.position_std = 0.05;
+    params.uncertainty_clearance = sigmas;
+    NavigationEnv env(lmpc, walker, params);
+    env.Reset(OneDisc(), 3);
+    env.Step(kStraight);
+    EXPECT_DOUBLE_EQ(lmpc.last_input.extra_clearance, sigmas * 0.05) << sigmas;
+  }
+  RecordingLmpc lmpc;  // a heading error alone, or no error: the estimate's position is trusted
+  LipWalker walker;
+  EpisodeParams params;
+  params.perception.heading_std = 0.05;
+  NavigationEnv env(lmpc, walker, params);
+  env.Reset(OneDisc(), 3);
+  env.Step(kStraight);
+  EXPECT_EQ(lmpc.last_input.extra_clearance, 0.0);
 }
 
 TEST(Disturbances, WithoutNoiseTheEstimateIsTheTruthBitForBit) {

@@ -126,6 +126,7 @@ void AddRunCommand(CLI::App& app) {
     double push_magnitude = 0.0;
     PerceptionNoise perception;
     int action_latency = 0;
+    double uncertainty_clearance = EpisodeParams().uncertainty_clearance;
     RewardVariant reward = RewardVariant::kNormalised;
     double velocity_margin = 0.0;
     double torso_mass_scale = 1.0;
@@ -177,6 +178,10 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--heading-noise", o->perception.heading_std,
                       "std of the heading estimate's error, rad, drawn each step (default 0)")
       ->check(CLI::NonNegativeNumber);
+  command->add_option("--uncertainty-clearance", o->uncertainty_clearance,
+                      "with --position-noise: the controller keeps this many of its std as extra clearance from every "
+                      "obstacle (default 2; 0 trusts the pose estimate)")
+      ->check(CLI::Range(0.0, 10.0));
   command->add_option("--action-latency", o->action_latency, "walking steps between a command and the step that walks it (default 0)")
       ->check(CLI::Range(0, 10));
   command->add_option("--lmpc-velocity-margin", o->velocity_margin,
@@ -215,6 +220,9 @@ void AddRunCommand(CLI::App& app) {
     stack.stochastic = o->stochastic;
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     stack.rrt = o->rrt;
+    // The expert plans its path with the controller's extra clearance too, so that it does not
+    // route the robot through gaps the controller then keeps it out of.
+    stack.rrt.inflation_margin += o->uncertainty_clearance * o->perception.position_std;
     stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
     RequireMujocoForWalkerOptions("run", o->walker, o->walker_options);
     stack.mujoco = ResolveWalkerParams(o->walker_options);
@@ -228,6 +236,7 @@ void AddRunCommand(CLI::App& app) {
     request.episode.mpc_rate_hz = o->mpc_rate;
     request.episode.perception = o->perception;
     request.episode.action_latency = o->action_latency;
+    request.episode.uncertainty_clearance = o->uncertainty_clearance;
     request.episode.recovery = ResolveRecovery(o->walker_options);
     request.reward.variant = o->reward;
     request.trace_trials = o->out.empty() ? 0 : o->trace_trials;

@@ -51,6 +51,7 @@ struct EvaluateOptions {
   bool disturbances = false;              // also run the robustness sweep
   std::string disturbance_suite = "unseen";
   std::string disturbance_kinds;          // empty: every kind the walker has
+  double uncertainty_clearance = EpisodeParams().uncertainty_clearance;  // `carrot run --uncertainty-clearance`
 };
 
 // Where one `carrot run` of an evaluation writes, and what it adds to the method's own options.
@@ -123,6 +124,7 @@ nlohmann::json RunSettings(const EvaluateOptions& o, const Evaluation& e) {
                              {"seed", o.seed},
                              {"max_steps", o.max_steps},
                              {"reward", RewardVariantName(o.reward)},
+                             {"uncertainty_clearance", o.uncertainty_clearance},
                              {"methods", nlohmann::json::object()},
                              {"suites", nlohmann::json::object()}};
   for (const auto& m : e.methods) settings["methods"][m.name] = {{"planner", m.planner}, {"policy", m.policy_path}};
@@ -140,8 +142,13 @@ void RecordRunSettings(const EvaluateOptions& o, const Evaluation& e) {
     // Full-body runs recorded before --recovery existed walked the last plan on.
     if (!before.contains("recovery") && before.value("walker", "") == "mujoco")
       before["recovery"] = RecoveryName(Recovery::kLastPlan);
+    // Sweeps recorded before --uncertainty-clearance existed ran with none; the undisturbed runs
+    // do not depend on it.
+    if (!before.contains("uncertainty_clearance"))
+      before["uncertainty_clearance"] = fs::is_directory(fs::path(o.out) / "robustness") ? 0.0 : o.uncertainty_clearance;
     const std::string advice = "; rerun without --resume or use another --out";
-    for (const char* key : {"walker", "model", "walker_config", "recovery", "trials", "seed", "max_steps", "reward"}) {
+    for (const char* key : {"walker", "model", "walker_config", "recovery", "trials", "seed", "max_steps", "reward",
+                            "uncertainty_clearance"}) {
       if (before.contains(key) && before[key] != settings[key])
         Fail("evaluate --resume: " + path.string() + ": " + key + " was " + before[key].dump() + ", now " +
              settings[key].dump() + advice);
@@ -187,7 +194,8 @@ MethodResult RunOne(const EvaluateOptions& o, const MethodSpec& method, const Ev
   std::vector<std::string> argv = {SelfExecutable(), "run", "--planner", method.planner, "--suite", suite.source,
                                    "--trials", std::to_string(o.trials), "--seed", std::to_string(o.seed),
                                    "--walker", o.walker, "--max-steps", std::to_string(o.max_steps),
-                                   "--reward", RewardVariantName(o.reward), "--json"};
+                                   "--reward", RewardVariantName(o.reward),
+                                   "--uncertainty-clearance", LevelText(o.uncertainty_clearance), "--json"};
   if (!job.traces.empty())
     argv.insert(argv.end(), {"--out", job.traces.string(), "--trace-trials", "1", "--trace-dt", std::to_string(o.trace_dt)});
   if (!method.policy_path.empty()) argv.insert(argv.end(), {"--policy", method.policy_path});
@@ -292,6 +300,7 @@ void RunRobustness(const EvaluateOptions& o, const Evaluation& evaluation) {
   robustness.suite = suite.name;
   robustness.walker = o.walker;
   robustness.recovery = ResolveRecovery(o.walker_options);
+  robustness.uncertainty_clearance = o.uncertainty_clearance;
   robustness.trials = o.trials;
   robustness.seed = o.seed;
   robustness.disturbances = kinds;
@@ -395,6 +404,10 @@ each at several levels (docs/evaluation.md, "Robustness").)");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   command->add_flag("--disturbances", o->disturbances, "also run the robustness sweep (robustness.json, robustness.md)");
   command->add_option("--disturbance-suite", o->disturbance_suite, "suite of the robustness sweep (default unseen)");
+  command->add_option("--uncertainty-clearance", o->uncertainty_clearance,
+                      "under localisation error, the std multiples of extra obstacle clearance the controller and the "
+                      "expert keep (default 2; carrot run --uncertainty-clearance)")
+      ->check(CLI::Range(0.0, 10.0));
   command->add_option("--disturbance-kinds", o->disturbance_kinds,
                       "comma-separated disturbances of the sweep: push, velocity-noise, grid-dropout, grid-spurious, "
                       "localisation, latency (default: all the walker has)");

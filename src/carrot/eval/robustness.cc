@@ -152,7 +152,8 @@ std::string RobustnessJson(const Robustness& r) {
                          {"seed", r.seed},
                          {"methods", r.methods},
                          {"push_probability", kPushProbability},
-                         {"heading_error_per_metre", kHeadingErrorPerMetre}};
+                         {"heading_error_per_metre", kHeadingErrorPerMetre},
+                         {"uncertainty_clearance", r.uncertainty_clearance}};
   if (r.walker != "lip") json["recovery"] = RecoveryName(r.recovery);
   json["disturbances"] = nlohmann::json::array();
   for (const auto& name : r.disturbances) {
@@ -195,7 +196,11 @@ std::string RobustnessMarkdown(const Robustness& r) {
   for (const auto& name : r.disturbances) {
     const DisturbanceSweep* sweep = FindDisturbance(name);
     if (sweep == nullptr) continue;
-    md << "### " << name << " (" << sweep->unit << "): " << sweep->description << "\n\n| method |";
+    md << "### " << name << " (" << sweep->unit << "): " << sweep->description << "\n\n";
+    if (name == "localisation")
+      md << "The footstep controller, and the expert's path planner, keep " << LevelText(r.uncertainty_clearance)
+         << " x the position std as extra clearance from every obstacle (`--uncertainty-clearance`).\n\n";
+    md << "| method |";
     for (double level : sweep->levels) md << ' ' << LevelText(level) << " |";
     md << " levels >= 80 % |\n|---|";
     for (size_t i = 0; i <= sweep->levels.size(); ++i) md << "---|";

@@ -74,6 +74,7 @@ struct Robustness {
   std::string suite;
   std::string walker = "lip";
   Recovery recovery = EpisodeParams().recovery;  // full-body walkers without a feasible footstep
+  double uncertainty_clearance = EpisodeParams().uncertainty_clearance;  // under localisation error
   int trials = 4;
   uint64_t seed = 1;
   std::vector<std::string> methods;

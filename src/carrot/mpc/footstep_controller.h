@@ -24,6 +24,9 @@ struct FootstepInput {
   Eigen::Vector2d target = Eigen::Vector2d::Zero();  // subgoal c (or the goal), world frame
   std::array<double, kMaxHorizon> turn_rates{};  // omega_k for the next N steps, rad/s
   const std::vector<Obstacle>* obstacles = nullptr;
+  // Clearance added to every obstacle's (robot radius + margin), m: what the pose estimate's
+  // reported uncertainty asks for when the state above is an estimate (NavigationEnv, docs/evaluation.md).
+  double extra_clearance = 0.0;
 };
 
 enum class FootstepStatus {
@@ -87,7 +90,7 @@ class PlanFallback {
 struct CbfHalfPlane {
   Eigen::Vector2d point = Eigen::Vector2d::Zero();   // closest point of the obstacle's hull, m
   Eigen::Vector2d normal = Eigen::Vector2d::UnitX();  // outward unit normal there
-  double clearance = 0.0;                              // robot radius + margin, m
+  double clearance = 0.0;                              // robot radius + margin (+ extra clearance), m
 };
 
 class FootstepController {

@@ -117,6 +117,7 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
 
   // Obstacles in range and their hull boundary points (queried once: ellipses need a root search).
   in_range_.clear();
+  in_range_clearance_ = params_.robot_radius + params_.cbf_margin + std::max(0.0, input.extra_clearance);
   if (input.obstacles) {
     for (const auto& obstacle : *input.obstacles) {
       if ((obstacle.bounding_center() - input.com.position).norm() - obstacle.bounding_radius() > params_.obstacle_range)
@@ -198,7 +199,7 @@ void Lmpc::BuildProblem(const FootstepInput& input, QpProblem* problem, Footstep
   // obstacle i's N rows at 4N + iN.
   int obstacles_used = 0;
   {
-    const double clearance = params_.robot_radius + params_.cbf_margin;
+    const double clearance = in_range_clearance_;
     for (const BoundaryPoint& boundary : in_range_) {
       const int slack = 2 * steps + (slacks == SlackLayout::kShared ? 0 : obstacles_used);
       ++obstacles_used;
@@ -445,8 +446,7 @@ const Eigen::VectorXd& Lmpc::last_solution() const {
 
 void Lmpc::LastHalfPlanes(std::vector<CbfHalfPlane>* out) const {
   out->clear();
-  const double clearance = params_.robot_radius + params_.cbf_margin;
-  for (const BoundaryPoint& boundary : in_range_) out->push_back({boundary.closest, boundary.normal, clearance});
+  for (const BoundaryPoint& boundary : in_range_) out->push_back({boundary.closest, boundary.normal, in_range_clearance_});
 }
 
 }  // namespace carrot

@@ -114,6 +114,7 @@ class Lmpc final : public FootstepController {
   std::array<Eigen::Matrix2d, kMaxHorizon + 1> free_response_;
 
   mutable std::vector<BoundaryPoint> in_range_;  // scratch of BuildProblem, reused across calls
+  mutable double in_range_clearance_ = 0.0;     // their CBF clearance in the last BuildProblem, m
   std::unique_ptr<QpSolver> solver_;           // the shared-slack problem, warm-started from solve to solve
   std::unique_ptr<QpSolver> relaxed_solver_;   // the per-obstacle problem
   std::unique_ptr<QpSolver> recovery_solver_;  // Recover's problem

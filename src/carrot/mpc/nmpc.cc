@@ -137,9 +137,10 @@ void NmpcProblem::Build(const FootstepInput& input) {
 
   obstacles_.clear();
   if (input.obstacles) {
+    const double inflation = params_.robot_radius + params_.cbf_margin + std::max(0.0, input.extra_clearance);
     for (const auto& obstacle : *input.obstacles) {
       const double gap = (obstacle.bounding_center() - input.com.position).norm() - obstacle.bounding_radius();
-      if (gap <= params_.obstacle_range) obstacles_.push_back(InflateObstacle(obstacle, params_.robot_radius + params_.cbf_margin));
+      if (gap <= params_.obstacle_range) obstacles_.push_back(InflateObstacle(obstacle, inflation));
     }
   }
   const int n = variables(), m = rows();

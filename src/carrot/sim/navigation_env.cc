@@ -246,6 +246,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
   input.target = command.target;
   input.turn_rates = command.turn_rates;
   input.obstacles = &scenario_.obstacles;
+  if (mislocalised) input.extra_clearance = episode_.uncertainty_clearance * episode_.perception.position_std;
 
   FootstepStatus last_status = FootstepStatus::kSolverFailure;
   Eigen::Vector2d footstep = start.stance_foot;

@@ -58,6 +58,10 @@ struct EpisodeParams {
   // the first command is that old, the first one is walked.
   int action_latency = 0;
   Recovery recovery = Recovery::kCapture;  // full-body walkers only
+  // Under a localisation error, the footstep controller keeps this many of the estimate's
+  // reported position std (PerceptionNoise::position_std, taken as a calibrated estimator's)
+  // as extra clearance from every obstacle (FootstepInput::extra_clearance); 0 trusts the estimate.
+  double uncertainty_clearance = 2.0;
 };
 
 // The scalar part of the state, in this order (SI units, world frame).
