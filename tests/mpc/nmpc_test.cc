@@ -126,6 +126,31 @@ TEST(Nmpc, SolutionSatisfiesEveryConstraintAndIsWarmStarted) {
   EXPECT_LE(again.iterations, std::max(3, first / 2)) << "first " << first;
 }
 
+// The extra clearance of a pose estimate's uncertainty inflates every obstacle by that much more:
+// a disc the plan keeps clear of becomes one the robot already stands inside.
+TEST(Nmpc, AnExtraClearanceInflatesEveryObstacle) {
+  const std::vector<Obstacle> disc = {Obstacle::MakeCircle({{1.3, 0.45}, 0.3}).value()};
+  const Eigen::Vector2d centre(1.3, 0.45);
+  auto nearest = [&](const FootstepPlan& plan) {  // smallest step-end CoM distance to the disc's edge, m
+    double gap = 1e9;
+    for (int k = 1; k <= plan.horizon; ++k) gap = std::min(gap, (plan.predicted[k].position - centre).norm() - 0.3);
+    return gap;
+  };
+  const NmpcParams p;
+  const double clearance = p.robot_radius + p.cbf_margin;
+  FootstepInput input = WalkingInput(&disc);
+  Nmpc plain, inflated;
+  const FootstepPlan near = plain.Solve(input);
+  ASSERT_EQ(near.status, FootstepStatus::kOptimal) << FootstepStatusName(near.status);
+  EXPECT_GE(nearest(near), clearance - 1e-5);
+  EXPECT_LT(plain.Solve(input).slack, 1e-5);
+  // The CoM is 0.97 m from the disc's edge: with 0.7 m more clearance it is inside the inflated disc.
+  input.extra_clearance = 0.7;
+  const FootstepPlan inside = inflated.Solve(input);
+  EXPECT_EQ(inside.status, FootstepStatus::kObstacleRelaxed) << FootstepStatusName(inside.status);
+  EXPECT_GT(inside.slack, 1e-3);
+}
+
 EpisodeResult WalkNmpc(const Scenario& scenario) {
   GoalDirectParams goal;
   goal.name = "nmpc";
