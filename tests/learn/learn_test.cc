@@ -453,6 +453,64 @@ TEST(Ppo, ClippedLossOnConstructedRatios) {
   EXPECT_NEAR(learn::ClippedPolicyLoss(near, torch::tensor({2.0f, -1.0f}), 0.2).item<double>(), -(2.2 - 0.9) / 2, 1e-6);
 }
 
+// A rollout of `n` random observations with the agent's own sampled actions (so its first
+// minibatch has a ratio of exactly its own policy) and random rewards, every 8th step an episode end.
+learn::Rollout RandomRollout(learn::PpoAgent& agent, int n, uint64_t seed) {
+  torch::manual_seed(seed);
+  const torch::Tensor grid = (torch::rand({n, 1, learn::kGridSide, learn::kGridSide}) < 0.1).to(torch::kFloat32);
+  const torch::Tensor scalars = torch::rand({n, kScalarCount}) * 2.0 - 1.0;
+  const std::vector<learn::PpoAction> actions = agent.Act(grid, scalars);
+  learn::Rollout r;
+  const float* g = grid.data_ptr<float>();
+  const float* s = scalars.data_ptr<float>();
+  r.grids.assign(g, g + grid.numel());
+  r.scalars.assign(s, s + scalars.numel());
+  for (int i = 0; i < n; ++i) {
+    r.pre_tanh.insert(r.pre_tanh.end(), actions[i].pre_tanh.begin(), actions[i].pre_tanh.end());
+    r.log_prob.push_back(actions[i].log_prob);
+    r.value.push_back(actions[i].value);
+    r.next_value.push_back(actions[i].value);
+    r.reward.push_back(torch::rand({1}).item<double>());
+    r.terminal.push_back(0);
+    r.end.push_back(i % 8 == 7);
+  }
+  return r;
+}
+
+TEST(Ppo, ATargetKlStopsTheEpochsAtTheFirstMinibatchPastIt) {
+  learn::PpoConfig config;
+  config.network.channels = {2, 4, 4};
+  config.network.encoder_hidden = 16;
+  config.network.features = 16;
+  config.network.hidden = {32, 32, 16};
+  config.minibatch = 16;
+  config.epochs = 4;
+  learn::PpoAgent every(config, 5);
+  const learn::PpoLosses all = every.Update(RandomRollout(every, 64, 11));
+  EXPECT_EQ(all.epochs, 4);
+  EXPECT_EQ(all.minibatches, 16);  // 4 epochs of 64 / 16
+  EXPECT_FALSE(all.stopped_early);
+  EXPECT_GT(all.approx_kl, 0.0);
+
+  // The first minibatch is the rollout's own policy (KL 0) and steps; the second is already past
+  // a tiny target, so it stops there without a step.
+  config.target_kl = 1e-9;
+  learn::PpoAgent stopping(config, 5);
+  const learn::PpoLosses stopped = stopping.Update(RandomRollout(stopping, 64, 11));
+  EXPECT_TRUE(stopped.stopped_early);
+  EXPECT_EQ(stopped.epochs, 1);
+  EXPECT_EQ(stopped.minibatches, 1);
+  EXPECT_LT(stopped.approx_kl, 1e-9);
+
+  // A target no update reaches changes nothing.
+  config.target_kl = 10.0;
+  learn::PpoAgent loose(config, 5);
+  const learn::PpoLosses same = loose.Update(RandomRollout(loose, 64, 11));
+  EXPECT_FALSE(same.stopped_early);
+  EXPECT_EQ(same.minibatches, 16);
+  EXPECT_DOUBLE_EQ(same.policy, all.policy);
+}
+
 train::TrainOptions TinyRun(const fs::path& out, const fs::path& suite, const fs::path& demos, int episodes) {
   train::TrainOptions o;
   o.out = out;

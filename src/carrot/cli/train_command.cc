@@ -64,6 +64,9 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "cql: gradient steps per logged episode (default 13; 10 000 episodes then make about as many "
                       "steps as sac-demo)")
       ->check(CLI::Range(1, 100000));
+  command->add_option("--target-kl", o->ppo.target_kl,
+                      "ppo: stop a rollout's epochs once a minibatch's approximate KL passes 1.5 x this (default 0: never)")
+      ->check(CLI::Range(0.0, 10.0));
   command->add_option("--ppo-envs", o->ppo.envs, "ppo: envs of the rollout batch (default 8)")->check(CLI::Range(1, 256));
   command->add_option("--rollout-steps", o->ppo.rollout_steps, "ppo: transitions per update, whole episodes (default 2048)")
       ->check(CLI::Range(1, 10000000));

@@ -70,6 +70,9 @@ struct PpoConfig {
   double value_coefficient = 0.5;
   double entropy_coefficient = 1e-3;  // on the pre-tanh Gaussian's entropy
   double max_grad_norm = 0.5;       // per network (actor and value clipped separately)
+  // Stop a rollout's epochs at the first minibatch whose approximate KL divergence from the
+  // rollout's policy passes 1.5 x this, before its step (0: every epoch runs; docs/training.md, PPO).
+  double target_kl = 0.0;
   NetworkConfig network;
 
   std::string ToJson() const;

@@ -21,6 +21,7 @@ std::string PpoConfig::ToJson() const {
   json["value_coefficient"] = value_coefficient;
   json["entropy_coefficient"] = entropy_coefficient;
   json["max_grad_norm"] = max_grad_norm;
+  if (target_kl > 0.0) json["target_kl"] = target_kl;  // absent: runs made before it resume unchanged
   json["network"] = nlohmann::json::parse(network.ToJson());
   return json.dump();
 }
@@ -115,7 +116,8 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
   // otherwise dominate a joint norm and shrink the policy's steps to nothing.
   const std::vector<torch::Tensor> actor_parameters = actor_->parameters(), value_parameters = value_->parameters();
   const double half_log_two_pi_e = 0.5 * std::log(2.0 * M_PI * M_E);
-  for (int epoch = 0; epoch < config_.epochs; ++epoch) {
+  for (int epoch = 0; epoch < config_.epochs && !losses.stopped_early; ++epoch) {
+    ++losses.epochs;
     const torch::Tensor order = torch::randperm(n, generator_, torch::kInt64);
     for (int64_t start = 0; start < n; start += config_.minibatch) {
       const torch::Tensor index = order.slice(0, start, std::min(n, start + config_.minibatch));
@@ -125,6 +127,15 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
       if (adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);  // per-minibatch normalisation
       const GaussianOutput out = actor_->forward(g, s);
       const torch::Tensor log_ratio = SquashedLogProb(out.mean, out.log_std, u) - old;
+      double approx_kl = 0.0;
+      {
+        torch::NoGradGuard no_grad;
+        approx_kl = ((log_ratio.exp() - 1.0) - log_ratio).mean().item<double>();
+      }
+      if (config_.target_kl > 0.0 && approx_kl > 1.5 * config_.target_kl) {
+        losses.stopped_early = true;
+        break;
+      }
       const torch::Tensor policy_loss = ClippedPolicyLoss(log_ratio, adv, config_.clip);
       const torch::Tensor value_loss = torch::mse_loss(value_->forward(g, s), all_returns.index_select(0, index));
       const torch::Tensor entropy = (out.log_std + half_log_two_pi_e).sum(1).mean();
@@ -139,7 +150,7 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
       losses.policy += policy_loss.item<double>();
       losses.value += value_loss.item<double>();
       losses.entropy += entropy.item<double>();
-      losses.approx_kl += ((log_ratio.exp() - 1.0) - log_ratio).mean().item<double>();
+      losses.approx_kl += approx_kl;
       losses.clip_fraction += (log_ratio.exp() - 1.0).abs().gt(config_.clip).to(torch::kFloat32).mean().item<double>();
       ++losses.minibatches;
     }

@@ -36,7 +36,9 @@ struct Rollout {
 
 struct PpoLosses {
   double policy = 0.0, value = 0.0, entropy = 0.0, approx_kl = 0.0, clip_fraction = 0.0;
-  int minibatches = 0;
+  int minibatches = 0;           // that stepped
+  int epochs = 0;                // begun
+  bool stopped_early = false;    // by PpoConfig::target_kl
 };
 
 struct PpoAction {
@@ -54,7 +56,7 @@ class PpoAgent {
   // Samples actions for a batch of observations (grid [B, 1, 64, 64], scalars [B, 11]).
   std::vector<PpoAction> Act(const torch::Tensor& grid, const torch::Tensor& scalars);
   double Value(const torch::Tensor& grid, const torch::Tensor& scalars);  // of one observation
-  // GAE, then `epochs` passes of shuffled minibatches over the rollout.
+  // GAE, then `epochs` passes of shuffled minibatches over the rollout (fewer with a target KL).
   PpoLosses Update(const Rollout& rollout);
 
   void Save(torch::serialize::OutputArchive& archive);

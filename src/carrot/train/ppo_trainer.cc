@@ -205,6 +205,8 @@ Status TrainPpo(const TrainOptions& options, const std::vector<Scenario>& scenar
     line["entropy"] = losses.entropy;
     line["approx_kl"] = losses.approx_kl;
     line["clip_fraction"] = losses.clip_fraction;
+    line["epochs"] = losses.epochs;
+    line["stopped_early"] = losses.stopped_early;
     loss_out << line.dump() << "\n";
     ++state.rollouts;
 
