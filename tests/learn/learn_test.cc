@@ -479,12 +479,14 @@ learn::Rollout RandomRollout(learn::PpoAgent& agent, int n, uint64_t seed) {
 
 TEST(Ppo, ATargetKlStopsTheEpochsAtTheFirstMinibatchPastIt) {
   learn::PpoConfig config;
+  EXPECT_DOUBLE_EQ(config.target_kl, 0.02);  // the default
   config.network.channels = {2, 4, 4};
   config.network.encoder_hidden = 16;
   config.network.features = 16;
   config.network.hidden = {32, 32, 16};
   config.minibatch = 16;
   config.epochs = 4;
+  config.target_kl = 0.0;  // every epoch
   learn::PpoAgent every(config, 5);
   const learn::PpoLosses all = every.Update(RandomRollout(every, 64, 11));
   EXPECT_EQ(all.epochs, 4);

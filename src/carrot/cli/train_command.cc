@@ -65,7 +65,7 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "steps as sac-demo)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--target-kl", o->ppo.target_kl,
-                      "ppo: stop a rollout's epochs once a minibatch's approximate KL passes 1.5 x this (default 0: never)")
+                      "ppo: stop a rollout's epochs once a minibatch's approximate KL passes 1.5 x this (default 0.02; 0: never)")
       ->check(CLI::Range(0.0, 10.0));
   command->add_option("--ppo-envs", o->ppo.envs, "ppo: envs of the rollout batch (default 8)")->check(CLI::Range(1, 256));
   command->add_option("--rollout-steps", o->ppo.rollout_steps, "ppo: transitions per update, whole episodes (default 2048)")

@@ -71,8 +71,9 @@ struct PpoConfig {
   double entropy_coefficient = 1e-3;  // on the pre-tanh Gaussian's entropy
   double max_grad_norm = 0.5;       // per network (actor and value clipped separately)
   // Stop a rollout's epochs at the first minibatch whose approximate KL divergence from the
-  // rollout's policy passes 1.5 x this, before its step (0: every epoch runs; docs/training.md, PPO).
-  double target_kl = 0.0;
+  // rollout's policy passes 1.5 x this, before its step (0: every epoch runs). Ours: without it
+  // PPO's updates grew to a KL of 0.04-1.6 and its success collapsed (docs/training.md, PPO).
+  double target_kl = 0.02;
   NetworkConfig network;
 
   std::string ToJson() const;

@@ -21,7 +21,7 @@ std::string PpoConfig::ToJson() const {
   json["value_coefficient"] = value_coefficient;
   json["entropy_coefficient"] = entropy_coefficient;
   json["max_grad_norm"] = max_grad_norm;
-  if (target_kl > 0.0) json["target_kl"] = target_kl;  // absent: runs made before it resume unchanged
+  if (target_kl > 0.0) json["target_kl"] = target_kl;  // absent: runs made before it resume with --target-kl 0
   json["network"] = nlohmann::json::parse(network.ToJson());
   return json.dump();
 }
