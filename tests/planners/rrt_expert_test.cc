@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "carrot/core/angles.h"
 #include "carrot/mpc/lmpc.h"
@@ -20,6 +22,15 @@ Scenario TwoObstacles() {
   scenario.obstacles.push_back(Obstacle::MakeCircle({{2.5, 0.1}, 0.7}).value());
   scenario.obstacles.push_back(Obstacle::MakeCircle({{5.0, -0.2}, 0.8}).value());
   return scenario;
+}
+
+// What the expert sees standing at the origin with `heading` (map: an empty local map).
+PlannerObservation AtOrigin(const Scenario& scenario, const LocalMap& map, double heading = 0.0) {
+  PlannerObservation observation;
+  observation.scenario = &scenario;
+  observation.walker = RestingState({0.0, 0.0}, heading);
+  observation.local_map = &map;
+  return observation;
 }
 
 EpisodeResult RunExpert(const Scenario& scenario, uint64_t seed, const RrtParams& params = {}) {
@@ -91,17 +102,42 @@ TEST(RrtExpert, PathKeepsTheInflatedClearanceAndEndsAtTheGoal) {
   EXPECT_LE(path->size(), 5u);
 }
 
+TEST(RrtExpert, TheObservationsExtraClearanceInflatesEveryPlan) {
+  const Scenario scenario = TwoObstacles();
+  const RrtParams params;
+  const double extra = 0.4;  // K = 2 at 0.2 m of localisation error
+  const double inflation = params.robot_radius + params.inflation_margin + extra;
+  const auto closest = [&](const std::vector<Eigen::Vector2d>& path) {
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+      for (int s = 0; s <= 100; ++s) least = std::min(least, scenario.Clearance(path[i] + (path[i + 1] - path[i]) * (s / 100.0)));
+    return least;
+  };
+  PathPlanner planner(params);
+  const auto plain = planner.Plan(scenario, Eigen::Vector2d::Zero(), 5);
+  const auto wide = planner.Plan(scenario, Eigen::Vector2d::Zero(), 5, extra);
+  ASSERT_TRUE(plain.ok() && wide.ok());
+  EXPECT_LT(closest(plain.value()), inflation);  // the usual path passes closer than the wider margin
+  EXPECT_GT(closest(wide.value()), inflation - 1e-9);
+
+  // The expert takes the margin from what it observes.
+  RrtExpertPlanner expert(params);
+  expert.Reset(scenario, 5);
+  const LocalMap map;
+  PlannerObservation observation = AtOrigin(scenario, map);
+  observation.extra_clearance = extra;
+  expert.Plan(observation);
+  ASSERT_FALSE(expert.path().empty());
+  EXPECT_GT(closest(expert.path()), inflation - 1e-9);
+}
+
 TEST(RrtExpert, CommandsStayInsideTheActionBounds) {
   const Scenario scenario = TwoObstacles();
   RrtExpertPlanner planner;
   planner.Reset(scenario, 4);
   const LocalMap map;
   for (double heading : {-3.0, -1.0, 0.0, 1.5, 3.1}) {
-    PlannerObservation observation;
-    observation.scenario = &scenario;
-    observation.walker = RestingState({0.0, 0.0}, heading);
-    observation.local_map = &map;
-    const SubgoalCommand command = planner.Plan(observation);
+    const SubgoalCommand command = planner.Plan(AtOrigin(scenario, map, heading));
     EXPECT_GE(command.action.distance, 0.0);
     EXPECT_LE(command.action.distance, 3.0 + 1e-12);
     EXPECT_LE(std::abs(command.action.direction), kPi / 4 + 1e-12);
@@ -123,11 +159,7 @@ TEST(RrtExpert, UnreachableGoalFallsBackToGoalDirectAndReportsFailures) {
   RrtExpertPlanner planner(params);
   planner.Reset(scenario, 1);
   const LocalMap map;
-  PlannerObservation observation;
-  observation.scenario = &scenario;
-  observation.walker = RestingState({0.0, 0.0}, 0.0);
-  observation.local_map = &map;
-  const SubgoalCommand command = planner.Plan(observation);
+  const SubgoalCommand command = planner.Plan(AtOrigin(scenario, map));
   EXPECT_TRUE(planner.path().empty());
   EXPECT_EQ(planner.stats().failures, 1);
   EXPECT_NEAR(command.action.direction, 0.0, 1e-12);  // straight at the goal

@@ -519,6 +519,7 @@ TEST(Disturbances, TheUncertaintyClearanceScalesWithTheReportedErrorAndIsOffWith
     env.Reset(OneDisc(), 3);
     env.Step(kStraight);
     EXPECT_DOUBLE_EQ(lmpc.last_input.extra_clearance, sigmas * 0.05) << sigmas;
+    EXPECT_DOUBLE_EQ(env.planner_observation().extra_clearance, sigmas * 0.05) << sigmas;  // for the RRT
   }
   RecordingLmpc lmpc;  // a heading error alone, or no error: the estimate's position is trusted
   LipWalker walker;
@@ -528,6 +529,7 @@ TEST(Disturbances, TheUncertaintyClearanceScalesWithTheReportedErrorAndIsOffWith
   env.Reset(OneDisc(), 3);
   env.Step(kStraight);
   EXPECT_EQ(lmpc.last_input.extra_clearance, 0.0);
+  EXPECT_EQ(env.planner_observation().extra_clearance, 0.0);
 }
 
 TEST(Disturbances, WithoutNoiseTheEstimateIsTheTruthBitForBit) {

@@ -220,9 +220,6 @@ void AddRunCommand(CLI::App& app) {
     stack.stochastic = o->stochastic;
     learn::SetTorchThreads(1);  // one inference thread per episode worker
     stack.rrt = o->rrt;
-    // The expert plans its path with the controller's extra clearance too, so that it does not
-    // route the robot through gaps the controller then keeps it out of.
-    stack.rrt.inflation_margin += o->uncertainty_clearance * o->perception.position_std;
     stack.disturbances = {o->velocity_noise, o->push_probability, o->push_magnitude};
     RequireMujocoForWalkerOptions("run", o->walker, o->walker_options);
     stack.mujoco = ResolveWalkerParams(o->walker_options);

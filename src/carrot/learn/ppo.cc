@@ -127,11 +127,8 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
       if (adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);  // per-minibatch normalisation
       const GaussianOutput out = actor_->forward(g, s);
       const torch::Tensor log_ratio = SquashedLogProb(out.mean, out.log_std, u) - old;
-      double approx_kl = 0.0;
-      {
-        torch::NoGradGuard no_grad;
-        approx_kl = ((log_ratio.exp() - 1.0) - log_ratio).mean().item<double>();
-      }
+      const torch::Tensor ratio = log_ratio.detach().exp();  // for the KL estimate and clip fraction
+      const double approx_kl = ((ratio - 1.0) - log_ratio.detach()).mean().item<double>();
       if (config_.target_kl > 0.0 && approx_kl > 1.5 * config_.target_kl) {
         losses.stopped_early = true;
         break;
@@ -151,7 +148,7 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
       losses.value += value_loss.item<double>();
       losses.entropy += entropy.item<double>();
       losses.approx_kl += approx_kl;
-      losses.clip_fraction += (log_ratio.exp() - 1.0).abs().gt(config_.clip).to(torch::kFloat32).mean().item<double>();
+      losses.clip_fraction += (ratio - 1.0).abs().gt(config_.clip).to(torch::kFloat32).mean().item<double>();
       ++losses.minibatches;
     }
   }

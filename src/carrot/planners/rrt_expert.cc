@@ -85,9 +85,9 @@ bool PathPlanner::SegmentClear(const Scenario& scenario, const Eigen::Vector2d& 
 }
 
 StatusOr<std::vector<Eigen::Vector2d>> PathPlanner::Plan(const Scenario& scenario, const Eigen::Vector2d& from,
-                                                         uint32_t seed) {
+                                                         uint32_t seed, double extra_inflation) {
   // Plan with the full margin; if the start or goal is inside the margin, fall back to r_robot.
-  double inflation = params_.robot_radius + params_.inflation_margin;
+  double inflation = params_.robot_radius + params_.inflation_margin + extra_inflation;
   const auto inside = [&](const Eigen::Vector2d& p, double r) { return scenario.BoundedClearance(p, r) <= r; };
   if (inside(from, inflation) || inside(scenario.goal, inflation)) inflation = params_.robot_radius;
   if (inside(from, inflation)) return Status::Error("start is within r_robot of an obstacle");
@@ -194,13 +194,13 @@ void RrtExpertPlanner::Reset(const Scenario& scenario, uint64_t seed) {
   stats_ = RrtStats{};
 }
 
-bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from) {
+bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from, double extra_inflation) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Eigen::Vector2d> best;
   double best_length = std::numeric_limits<double>::infinity();
   for (int candidate = 0; candidate < params_.candidates; ++candidate) {
     const uint64_t mixed = MixSeed(seed_, static_cast<uint64_t>(attempts_) * 1024 + static_cast<uint64_t>(candidate));
-    auto path = planner_.Plan(scenario_, from, static_cast<uint32_t>(mixed & 0xffffffffu));
+    auto path = planner_.Plan(scenario_, from, static_cast<uint32_t>(mixed & 0xffffffffu), extra_inflation);
     if (!path.ok()) continue;
     double length = 0.0;
     for (std::size_t i = 1; i < path->size(); ++i) length += ((*path)[i] - (*path)[i - 1]).norm();
@@ -262,7 +262,8 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   const Eigen::Vector2d position = walker.com.position;
   const bool may_replan = attempts_ < params_.max_replans;
 
-  if (path_.empty() && may_replan) Replan(position);
+  const double extra = observation.extra_clearance;
+  if (path_.empty() && may_replan) Replan(position, extra);
   if (!path_.empty()) {
     double distance = 0.0;
     progress_ = Project(position, &distance);
@@ -271,7 +272,7 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
     const bool strayed = distance > params_.stray_distance;
     const bool stalled = n > params_.stall_steps &&
                          history_[n - 1] - history_[n - 1 - params_.stall_steps] < params_.stall_progress;
-    if ((strayed || stalled) && attempts_ < params_.max_replans && Replan(position)) {
+    if ((strayed || stalled) && attempts_ < params_.max_replans && Replan(position, extra)) {
       progress_ = Project(position, &distance);
       history_.push_back(progress_);
     }

@@ -1,10 +1,11 @@
 #pragma once
 // The RRT-LMPC expert (SPEC 9): a sampling-based planner (OMPL: RRT, RRT* or RRT-Connect) finds
-// a collision-free path on the global map with inflated obstacles; once per walking step the
-// expert takes the point `lookahead` metres further along the path (pulled back while the
-// straight line to it is not clear), and commands it as a polar action a = (d_c, phi_c) with
-// d_c <= 3 m and |phi_c| <= pi/4, which the LMPC then follows. It replans when the robot strays
-// from the path or stops making progress along it.
+// a collision-free path on the global map with obstacles inflated by r_robot + inflation_margin +
+// the observation's extra_clearance; once per walking step the expert takes the point `lookahead`
+// metres further along the path (pulled back while the straight line to it is not clear), and
+// commands it as a polar action a = (d_c, phi_c) with d_c <= 3 m and |phi_c| <= pi/4, which the
+// LMPC then follows. It replans when the robot strays from the path or stops making progress
+// along it.
 //
 // Reproducibility: every random number OMPL's planner uses comes from a sampler seeded from
 // (episode seed, replan count); the planner is stopped by an iteration budget rather than a
@@ -59,8 +60,10 @@ class PathPlanner {
   PathPlanner(const PathPlanner&) = delete;
   PathPlanner& operator=(const PathPlanner&) = delete;
 
-  // A shortcut collision-free path from `from` to the scenario's goal, or an error.
-  StatusOr<std::vector<Eigen::Vector2d>> Plan(const Scenario& scenario, const Eigen::Vector2d& from, uint32_t seed);
+  // A shortcut collision-free path from `from` to the scenario's goal, or an error. Obstacles are
+  // inflated by r_robot + inflation_margin + extra_inflation.
+  StatusOr<std::vector<Eigen::Vector2d>> Plan(const Scenario& scenario, const Eigen::Vector2d& from, uint32_t seed,
+                                              double extra_inflation = 0.0);
   // True when the segment keeps at least `clearance` from every obstacle (checked every resolution m).
   bool SegmentClear(const Scenario& scenario, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     double clearance) const;
@@ -80,7 +83,7 @@ class RrtExpertPlanner final : public SubgoalPlanner {
   const RrtStats& stats() const { return stats_; }
 
  private:
-  bool Replan(const Eigen::Vector2d& from);
+  bool Replan(const Eigen::Vector2d& from, double extra_inflation);
   // Arc length of the projection of `point` onto the path, searched forward from the current
   // segment; sets *distance to the distance from the path.
   double Project(const Eigen::Vector2d& point, double* distance);

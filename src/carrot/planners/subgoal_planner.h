@@ -39,6 +39,10 @@ struct PlannerObservation {
   int step = 0;
   SubgoalAction previous_action;  // the last command's action (zero before the first step)
   ProgressMemory progress;        // updated at this step's start
+  // How much farther than usual the footstep controller keeps from every obstacle this episode
+  // (the uncertainty clearance under a reported localisation error, else 0), m. A path planner
+  // plans with it too, so that it does not route through gaps the controller will not enter.
+  double extra_clearance = 0.0;
 };
 
 // What it commands: a target for the MPC cost and the N turning rates, plus the same command

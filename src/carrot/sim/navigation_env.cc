@@ -226,9 +226,13 @@ void FillObservation(const Scenario& scenario, const WalkerState& state, const L
   s[kElapsedSteps] = steps;
 }
 
+double NavigationEnv::extra_clearance() const {
+  return episode_.perception.mislocalised() ? episode_.uncertainty_clearance * episode_.perception.position_std : 0.0;
+}
+
 PlannerObservation NavigationEnv::planner_observation() const {
   return PlannerObservation{&scenario_, perceived_, &local_map_, result_.steps,
-                            first_step_ ? SubgoalAction{} : previous_action_, progress_};
+                            first_step_ ? SubgoalAction{} : previous_action_, progress_, extra_clearance()};
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
@@ -246,7 +250,7 @@ const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
   input.target = command.target;
   input.turn_rates = command.turn_rates;
   input.obstacles = &scenario_.obstacles;
-  if (mislocalised) input.extra_clearance = episode_.uncertainty_clearance * episode_.perception.position_std;
+  input.extra_clearance = extra_clearance();
 
   FootstepStatus last_status = FootstepStatus::kSolverFailure;
   Eigen::Vector2d footstep = start.stance_foot;

@@ -234,6 +234,9 @@ class NavigationEnv {
   const Observation& observation() const { return observation_; }
   // What a SubgoalPlanner sees now (points into this env: valid until the next Step or Reset).
   PlannerObservation planner_observation() const;
+  // The uncertainty clearance: K x the reported localisation error when the pose is
+  // mislocalised, else 0 (EpisodeParams::uncertainty_clearance), m.
+  double extra_clearance() const;
   const Scenario& scenario() const { return scenario_; }
   const WalkerState& walker_state() const { return walker_.state(); }
   const EpisodeResult& result() const { return result_; }
