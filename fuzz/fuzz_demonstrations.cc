@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include <hdf5.h>
+
 #include "carrot/data/demonstrations.h"
 #include "fuzz_input.h"
 
@@ -25,6 +27,15 @@ bool AllIn(const std::vector<T>& values, T low, T high) {
 }
 
 }  // namespace
+
+// HDF5 allocates its metadata cache (several hundred KB, zeroed) on every file open and, past
+// its default free-list limits, hands it back to the allocator on close; under ASan each such
+// block is a fresh mapping, and its page faults were most of a run's time. Keeping freed blocks
+// on HDF5's free lists (no limit) reuses them: a speed change of the harness only.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using carrot::fuzz::Accepted;

@@ -56,7 +56,7 @@ classify() {  # harness artifact -> carrot | third-party | unreproduced
   elif grep -q "terminate called" <<<"$report"; then
     echo carrot
   elif grep -E '^ +#[0-9]+ ' <<<"$report" \
-    | grep -vE ' in (__sanitizer|__interceptor|__asan|__ubsan|fuzzer::|malloc|calloc|realloc|posix_memalign|operator new|std::|__gnu_cxx::)|libc\.so|/libc-|nptl/|stdlib/|signal/' \
+    | grep -vE ' in (__sanitizer|__interceptor|__asan|__ubsan|fuzzer::|malloc|calloc|realloc|posix_memalign|operator new|std::|__gnu_cxx::)|libc\.so|/libc-|nptl/|stdlib/|signal/|sysdeps/' \
     | head -1 | grep -qE 'lib(hdf5|torch|c10)[^ /]*\.so'; then
     echo third-party
   else
