@@ -1,5 +1,6 @@
 #include "carrot/data/demonstrations.h"
 
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -94,7 +95,8 @@ TEST(Demonstrations, CollectionHasConsistentTransitions) {
 // A file of observation version 2 (14 scalars per row, the committed fuzz seed) still reads: its
 // rows gain the version-3 columns, recomputed from each episode's goal distances.
 TEST(Demonstrations, VersionTwoFilesGainTheProgressMemory) {
-  const fs::path file = FindDataPath("fuzz/corpus/demonstrations/valid-three-transitions.h5");
+  // Written by `carrot collect --transitions 3` before observation version 3 (and in format 1).
+  const fs::path file = FindDataPath("tests/data/format1-observation2-three-transitions.h5");
   auto read = ReadDemonstrations(file);
   ASSERT_TRUE(read.ok()) << read.status().message();
   const DemoDataset& d = read.value();
@@ -140,6 +142,55 @@ TEST(Demonstrations, WriteThenReadIsIdentical) {
   EXPECT_EQ(read->attributes, d.attributes);
   // Grids compress well: far below the raw 2 x 120 x 4096 bytes.
   EXPECT_LT(fs::file_size(path), 2u * 120u * 4096u / 4u);
+}
+
+TEST(Demonstrations, StringAttributesAreFixedLengthAndAVariableLengthOneIsRefusedUnread) {
+  const fs::path path = TempPath("fixed.h5");
+  ASSERT_TRUE(WriteDemonstrations(path, SmallCollection()).ok());
+  {
+    H5::H5File file(path.string(), H5F_ACC_RDWR);
+    H5::Group root = file.openGroup("/");
+    int strings = 0;
+    for (int i = 0; i < root.getNumAttrs(); ++i) {
+      H5::Attribute attribute = root.openAttribute(static_cast<unsigned>(i));
+      if (attribute.getTypeClass() != H5T_STRING) continue;
+      ++strings;
+      EXPECT_FALSE(attribute.getStrType().isVariableStr()) << attribute.getName();
+    }
+    EXPECT_GT(strings, 20);
+    // What only a corrupt or foreign file holds: a variable-length string, in the global heap.
+    const H5::StrType variable(H5::PredType::C_S1, H5T_VARIABLE);
+    root.createAttribute("note", variable, H5::DataSpace(H5S_SCALAR)).write(variable, std::string("heap"));
+  }
+  const auto read = ReadDemonstrations(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find(path.string() + ": attribute 'note' is a variable-length string"),
+            std::string::npos)
+      << read.status().message();
+}
+
+TEST(Demonstrations, FormatOneFilesWithVariableLengthStringsAreStillRead) {
+  const fs::path file = FindDataPath("tests/data/format1-three-transitions.h5");
+  {
+    H5::H5File h5(file.string(), H5F_ACC_RDONLY);
+    EXPECT_TRUE(h5.openGroup("/").openAttribute("scalar_names").getStrType().isVariableStr());
+  }
+  const auto read = ReadDemonstrations(file);
+  ASSERT_TRUE(read.ok()) << read.status().message();
+  EXPECT_EQ(read->size(), 3);
+  EXPECT_FALSE(read->scenario_names.empty());
+  EXPECT_EQ(read->attributes.at("planner"), "rrt-lmpc");
+}
+
+TEST(Demonstrations, AnAttributeTooLongForHdf5IsRefusedBeforeWriting) {
+  DemoDataset d = SmallCollection();
+  const std::size_t names = kMaxDemoAttributeBytes / 10 + 1;  // "scenario-N," is over 10 bytes each
+  for (std::size_t i = d.scenario_names.size(); i < names; ++i) d.scenario_names.push_back("scenario-" + std::to_string(i));
+  const fs::path path = TempPath("many-names.h5");
+  const Status written = WriteDemonstrations(path, d);
+  ASSERT_FALSE(written.ok());
+  EXPECT_NE(written.message().find("attribute 'scenario_names' would hold"), std::string::npos) << written.message();
+  EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(Demonstrations, TruncatedFileIsRefused) {

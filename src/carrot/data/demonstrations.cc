@@ -43,8 +43,9 @@ void WriteColumn(H5::H5File& file, const std::string& name, const std::vector<T>
   if (rows > 0) dataset.write(data.data(), FileType<T>());
 }
 
+// A fixed-length, null-terminated string (format 2): its bytes live in the attribute itself.
 void WriteStringAttribute(H5::H5Object& object, const std::string& name, const std::string& value) {
-  const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  const H5::StrType type(H5::PredType::C_S1, value.size() + 1);
   H5::Attribute attribute = object.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
   attribute.write(type, value);
 }
@@ -184,6 +185,16 @@ Status DemoDataset::Validate() const {
 
 Status WriteDemonstrations(const std::filesystem::path& path, const DemoDataset& dataset) {
   if (Status valid = dataset.Validate(); !valid.ok()) return Status::Error(path.string() + ": " + valid.message());
+  const std::string scenario_names = Join(dataset.scenario_names, ',');
+  std::map<std::string, std::string> strings = dataset.attributes;
+  strings["scenario_names"] = scenario_names;
+  for (const auto& [key, value] : strings) {
+    if (value.size() >= kMaxDemoAttributeBytes) {
+      return Status::Error(path.string() + ": attribute '" + key + "' would hold " + std::to_string(value.size()) +
+                           " bytes, more than the " + std::to_string(kMaxDemoAttributeBytes) +
+                           " an HDF5 attribute holds (fewer or shorter scenario names)");
+    }
+  }
   std::error_code error;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), error);
   const std::filesystem::path temporary = TemporarySibling(path);
@@ -213,7 +224,7 @@ Status WriteDemonstrations(const std::filesystem::path& path, const DemoDataset&
     std::vector<std::string> names(ScalarNames().begin(), ScalarNames().end());
     WriteStringAttribute(root, "scalar_names", Join(names, ','));
     WriteStringAttribute(root, "action_names", "d_c,phi_c");
-    WriteStringAttribute(root, "scenario_names", Join(dataset.scenario_names, ','));
+    WriteStringAttribute(root, "scenario_names", scenario_names);
     for (const auto& [key, value] : dataset.attributes) WriteStringAttribute(root, key, value);
     WriteIntAttribute(root, "complete", 1);  // last: a file without it was not finished
     file.close();
@@ -233,13 +244,6 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     H5::Exception::dontPrint();
     H5::H5File file(name, H5F_ACC_RDONLY);
     H5::Group root = file.openGroup("/");
-    auto string_attribute = [&](const std::string& key, std::string* value) {
-      if (!root.attrExists(key)) return false;
-      H5::Attribute attribute = root.openAttribute(key);
-      if (attribute.getTypeClass() != H5T_STRING) return false;
-      attribute.read(attribute.getStrType(), *value);
-      return true;
-    };
     auto int_attribute = [&](const std::string& key, long long* value) {
       if (!root.attrExists(key)) return false;
       H5::Attribute attribute = root.openAttribute(key);
@@ -247,15 +251,40 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
       attribute.read(H5::PredType::NATIVE_LLONG, value);
       return true;
     };
+    // The version first (an integer): it says whether variable-length strings may be read.
+    long long version = 0, complete = 0, transitions = -1;
+    const bool versioned = int_attribute("format_version", &version);
+    const bool variable_strings = version == kDemoFormatVariableStrings;
+    std::string variable;  // a variable-length string attribute of a format-2 file, not read
+    auto readable = [&](H5::Attribute& attribute) {
+      if (attribute.getTypeClass() != H5T_STRING) return false;
+      if (!variable_strings && attribute.getStrType().isVariableStr()) {
+        if (variable.empty()) variable = attribute.getName();
+        return false;
+      }
+      return true;
+    };
+    auto string_attribute = [&](const std::string& key, std::string* value) {
+      if (!root.attrExists(key)) return false;
+      H5::Attribute attribute = root.openAttribute(key);
+      if (!readable(attribute)) return false;
+      attribute.read(attribute.getStrType(), *value);
+      return true;
+    };
+    const auto variable_error = [&] {
+      return Status::Error(name + ": attribute '" + variable + "' is a variable-length string, which a format " +
+                           std::to_string(version) + " file does not hold (corrupt or not written by carrot)");
+    };
     std::string format;
     if (!string_attribute("format", &format) || format != kDemoFormat) {
+      if (!variable.empty() && versioned) return variable_error();
       return Status::Error(name + ": not a carrot demonstration file (attribute 'format' is not '" +
                            std::string(kDemoFormat) + "')");
     }
-    long long version = 0, complete = 0, transitions = -1;
-    if (!int_attribute("format_version", &version) || version != kDemoFormatVersion) {
+    if (!versioned || (version != kDemoFormatVersion && version != kDemoFormatVariableStrings)) {
       return Status::Error(name + ": unsupported format_version " + std::to_string(version) + " (this carrot reads " +
-                           std::to_string(kDemoFormatVersion) + ")");
+                           std::to_string(kDemoFormatVariableStrings) + " and " + std::to_string(kDemoFormatVersion) +
+                           ")");
     }
     if (!int_attribute("complete", &complete) || complete != 1) {
       return Status::Error(name + ": incomplete file (the writer did not finish)");
@@ -263,6 +292,7 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     if (!int_attribute("transitions", &transitions)) return Status::Error(name + ": attribute 'transitions' missing");
     std::string scalar_names;
     string_attribute("scalar_names", &scalar_names);
+    if (!variable.empty()) return variable_error();
     const std::vector<std::string> names = Split(scalar_names, ',');
     const std::vector<std::string> expected(ScalarNames().begin(), ScalarNames().end());
     const std::vector<std::string> version2(expected.begin(), expected.begin() + kScalarCountV2);
@@ -275,8 +305,8 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     const int width = static_cast<int>(names.size());
     std::string scenario_names;
     string_attribute("scenario_names", &scenario_names);
+    if (!variable.empty()) return variable_error();
     dataset.scenario_names = Split(scenario_names, ',');
-
     int rows = static_cast<int>(transitions);
     const std::vector<hsize_t> grid{64, 64}, scalars{static_cast<hsize_t>(width)}, actions{2}, none{};
     for (Status s : {ReadColumn(file, name, "/observations/grid", grid, &rows, &dataset.grids),
@@ -298,7 +328,10 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     const int attributes = root.getNumAttrs();
     for (int i = 0; i < attributes; ++i) {
       H5::Attribute attribute = root.openAttribute(static_cast<unsigned>(i));
-      if (attribute.getTypeClass() != H5T_STRING) continue;
+      if (!readable(attribute)) {
+        if (!variable.empty()) return variable_error();
+        continue;
+      }
       std::string value;
       attribute.read(attribute.getStrType(), value);
       const std::string key = attribute.getName();

@@ -28,7 +28,14 @@
 namespace carrot {
 
 inline constexpr const char* kDemoFormat = "carrot-demonstrations";
-inline constexpr int kDemoFormatVersion = 1;
+// Format 2 (since 2026-12-17) stores every string attribute as a fixed-length string; format 1
+// stored them as variable-length strings, whose bytes lie in HDF5's global heap. libhdf5 crashes
+// or hangs on a corrupt global heap (docs/fuzzing.md), so a format-2 file with a variable-length
+// string attribute is refused before it is read. Format-1 files are still read.
+inline constexpr int kDemoFormatVersion = 2;
+inline constexpr int kDemoFormatVariableStrings = 1;
+// An HDF5 attribute kept in the object header holds at most 64 KiB.
+inline constexpr std::size_t kMaxDemoAttributeBytes = 60000;
 inline constexpr int kGridCells = OccupancyGrid::kSize;
 
 struct DemoDataset {
