@@ -3,9 +3,12 @@
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <type_traits>
 
 #include "carrot/core/data_path.h"
 #include "carrot/data/collect.h"
@@ -167,6 +170,45 @@ TEST(Demonstrations, StringAttributesAreFixedLengthAndAVariableLengthOneIsRefuse
   EXPECT_NE(read.status().message().find(path.string() + ": attribute 'note' is a variable-length string"),
             std::string::npos)
       << read.status().message();
+}
+
+// A value no collection writes, put into a valid file with HDF5 itself, is refused on reading
+// with the file, dataset and row (found by the fuzzer: a NaN was read into training).
+template <typename T>
+void OverwriteValue(const fs::path& path, const std::string& dataset, hsize_t row, T value) {
+  H5::H5File file(path.string(), H5F_ACC_RDWR);
+  H5::DataSet data = file.openDataSet(dataset);
+  H5::DataSpace space = data.getSpace();  // the row's first value
+  const int rank = space.getSimpleExtentNdims();
+  std::vector<hsize_t> start(static_cast<std::size_t>(rank), 0), count(static_cast<std::size_t>(rank), 1);
+  start[0] = row;
+  space.selectHyperslab(H5S_SELECT_SET, count.data(), start.data());
+  const H5::DataSpace one(rank, count.data());
+  data.write(&value, std::is_same_v<T, float> ? H5::PredType::NATIVE_FLOAT
+                     : std::is_same_v<T, uint8_t> ? H5::PredType::NATIVE_UINT8
+                                                   : H5::PredType::NATIVE_INT32,
+             one, space);
+}
+
+TEST(Demonstrations, ValuesNoCollectionWritesAreRefusedWithTheirDatasetAndRow) {
+  const auto refused = [](const std::string& name, auto change, const std::string& message) {
+    const fs::path path = TempPath(name);
+    ASSERT_TRUE(WriteDemonstrations(path, SmallCollection()).ok());
+    change(path);
+    const auto read = ReadDemonstrations(path);
+    ASSERT_FALSE(read.ok()) << name;
+    EXPECT_NE(read.status().message().find(path.string() + ": " + message), std::string::npos)
+        << read.status().message();
+  };
+  refused("nan-reward.h5", [](const fs::path& p) { OverwriteValue(p, "/rewards", 7, std::nanf("")); },
+          "dataset '/rewards', row 7: a value is not finite");
+  refused("inf-action.h5",
+          [](const fs::path& p) { OverwriteValue(p, "/actions", 0, std::numeric_limits<float>::infinity()); },
+          "dataset '/actions', row 0: a value is not finite");
+  refused("flag-two.h5", [](const fs::path& p) { OverwriteValue<uint8_t>(p, "/terminals", 3, 2); },
+          "dataset '/terminals', row 3: a value is neither 0 nor 1");
+  refused("negative-step.h5", [](const fs::path& p) { OverwriteValue<int32_t>(p, "/infos/step", 5, -1); },
+          "dataset '/infos/step', row 5: a negative index");
 }
 
 TEST(Demonstrations, FormatOneFilesWithVariableLengthStringsAreStillRead) {

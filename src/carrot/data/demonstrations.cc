@@ -3,8 +3,11 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "carrot/core/atomic_file.h"
 
@@ -179,6 +182,29 @@ Status DemoDataset::Validate() const {
     if (s < 0 || s >= static_cast<int32_t>(scenario_names.size())) {
       return Status::Error("demonstration scenario index out of range");
     }
+  }
+  // What a collection writes: finite numbers, cells and flags 0 or 1, indices >= 0. The first
+  // value that is not names its dataset and row.
+  const auto bad = [](const char* column, std::size_t index, std::size_t width, const char* what) {
+    return Status::Error(std::string("dataset '") + column + "', row " + std::to_string(index / width) + ": " + what);
+  };
+  for (const auto& [column, values, width] :
+       {std::tuple{"/observations/scalars", &scalars, std::size_t{kScalarCount}},
+        std::tuple{"/next_observations/scalars", &next_scalars, std::size_t{kScalarCount}},
+        std::tuple{"/actions", &actions, std::size_t{2}}, std::tuple{"/rewards", &rewards, std::size_t{1}}}) {
+    for (std::size_t i = 0; i < values->size(); ++i)
+      if (!std::isfinite((*values)[i])) return bad(column, i, width, "a value is not finite");
+  }
+  for (const auto& [column, values, width] :
+       {std::tuple{"/observations/grid", &grids, std::size_t{kGridCells}},
+        std::tuple{"/next_observations/grid", &next_grids, std::size_t{kGridCells}},
+        std::tuple{"/terminals", &terminals, std::size_t{1}}, std::tuple{"/timeouts", &timeouts, std::size_t{1}}}) {
+    for (std::size_t i = 0; i < values->size(); ++i)
+      if ((*values)[i] > 1) return bad(column, i, width, "a value is neither 0 nor 1");
+  }
+  for (const auto& [column, values] : {std::pair{"/infos/episode", &episode}, std::pair{"/infos/step", &step}}) {
+    for (std::size_t i = 0; i < values->size(); ++i)
+      if ((*values)[i] < 0) return bad(column, i, 1, "a negative index");
   }
   return Status::Ok();
 }
