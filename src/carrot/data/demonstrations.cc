@@ -277,33 +277,34 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
       attribute.read(H5::PredType::NATIVE_LLONG, value);
       return true;
     };
-    // The version first (an integer): it says whether variable-length strings may be read.
+    // The version first (an integer): it says whether variable-length strings may be read. A
+    // versioned file of another format holding one is refused before anything is read; in a file
+    // without a version they are never read.
     long long version = 0, complete = 0, transitions = -1;
     const bool versioned = int_attribute("format_version", &version);
     const bool variable_strings = version == kDemoFormatVariableStrings;
-    std::string variable;  // a variable-length string attribute of a format-2 file, not read
-    auto readable = [&](H5::Attribute& attribute) {
-      if (attribute.getTypeClass() != H5T_STRING) return false;
-      if (!variable_strings && attribute.getStrType().isVariableStr()) {
-        if (variable.empty()) variable = attribute.getName();
-        return false;
-      }
-      return true;
+    const auto is_variable = [](const H5::Attribute& attribute) {
+      return attribute.getTypeClass() == H5T_STRING && attribute.getStrType().isVariableStr();
     };
+    if (versioned && !variable_strings) {
+      for (int i = 0; i < root.getNumAttrs(); ++i) {
+        const H5::Attribute attribute = root.openAttribute(static_cast<unsigned>(i));
+        if (is_variable(attribute)) {
+          return Status::Error(name + ": attribute '" + attribute.getName() +
+                               "' is a variable-length string, which a format " + std::to_string(version) +
+                               " file does not hold (corrupt or not written by carrot)");
+        }
+      }
+    }
     auto string_attribute = [&](const std::string& key, std::string* value) {
       if (!root.attrExists(key)) return false;
       H5::Attribute attribute = root.openAttribute(key);
-      if (!readable(attribute)) return false;
+      if (attribute.getTypeClass() != H5T_STRING || (!variable_strings && is_variable(attribute))) return false;
       attribute.read(attribute.getStrType(), *value);
       return true;
     };
-    const auto variable_error = [&] {
-      return Status::Error(name + ": attribute '" + variable + "' is a variable-length string, which a format " +
-                           std::to_string(version) + " file does not hold (corrupt or not written by carrot)");
-    };
     std::string format;
     if (!string_attribute("format", &format) || format != kDemoFormat) {
-      if (!variable.empty() && versioned) return variable_error();
       return Status::Error(name + ": not a carrot demonstration file (attribute 'format' is not '" +
                            std::string(kDemoFormat) + "')");
     }
@@ -318,7 +319,6 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     if (!int_attribute("transitions", &transitions)) return Status::Error(name + ": attribute 'transitions' missing");
     std::string scalar_names;
     string_attribute("scalar_names", &scalar_names);
-    if (!variable.empty()) return variable_error();
     const std::vector<std::string> names = Split(scalar_names, ',');
     const std::vector<std::string> expected(ScalarNames().begin(), ScalarNames().end());
     const std::vector<std::string> version2(expected.begin(), expected.begin() + kScalarCountV2);
@@ -331,7 +331,6 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     const int width = static_cast<int>(names.size());
     std::string scenario_names;
     string_attribute("scenario_names", &scenario_names);
-    if (!variable.empty()) return variable_error();
     dataset.scenario_names = Split(scenario_names, ',');
     int rows = static_cast<int>(transitions);
     const std::vector<hsize_t> grid{64, 64}, scalars{static_cast<hsize_t>(width)}, actions{2}, none{};
@@ -354,10 +353,7 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     const int attributes = root.getNumAttrs();
     for (int i = 0; i < attributes; ++i) {
       H5::Attribute attribute = root.openAttribute(static_cast<unsigned>(i));
-      if (!readable(attribute)) {
-        if (!variable.empty()) return variable_error();
-        continue;
-      }
+      if (attribute.getTypeClass() != H5T_STRING || (!variable_strings && is_variable(attribute))) continue;
       std::string value;
       attribute.read(attribute.getStrType(), value);
       const std::string key = attribute.getName();
