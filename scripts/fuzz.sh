@@ -41,6 +41,8 @@ fi
 # the defaults (use-after-free within the last 32 MB of frees is still caught).
 export ASAN_OPTIONS="detect_leaks=$LEAKS:abort_on_error=1:quarantine_size_mb=32:max_malloc_fill_size=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# LibTorch's own leak on a corrupt archive (scripts/sanitizers/lsan-fuzz.supp, with its reason).
+export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan-fuzz.supp:print_suppressions=0"
 # Reports name files and lines (llvm-14's symbolizer, not on PATH without Debian's llvm package).
 if [[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]]; then export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer; fi
 
@@ -77,6 +79,10 @@ for target in "${TARGETS[@]}"; do
   log="build-fuzz/findings/$target.log"
   dict=()
   if [[ -f "fuzz/dict/$target.dict" ]]; then dict=(-dict="fuzz/dict/$target.dict"); fi
+  # The policy seeds include the committed 206 KB policy; mutants of it take twice as long as
+  # the tiny-network seed's and reach the same loader code (its weights are data). Capping the
+  # input length at 32 KB keeps the tiny seed and the broken ones whole and fuzzes that much faster.
+  if [[ $target == policy ]]; then dict+=(-max_len=32768); fi
   # Fork mode: a crash ends one child, not the run, so one budget finds more than one thing.
   # -timeout: seconds one input may take (a hang); -rss_limit_mb: memory of the process (a huge
   # allocation); both are findings. -use_value_profile guides mutations by the operands of
