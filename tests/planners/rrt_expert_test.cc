@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "carrot/core/angles.h"
@@ -164,6 +165,56 @@ TEST(RrtExpert, UnreachableGoalFallsBackToGoalDirectAndReportsFailures) {
   EXPECT_EQ(planner.stats().failures, 1);
   EXPECT_NEAR(command.action.direction, 0.0, 1e-12);  // straight at the goal
   EXPECT_NEAR(command.action.distance, 3.0, 1e-12);
+}
+
+// A disc 2.5 m ahead, inside the local map at the start, and one 9 m ahead, outside it.
+Scenario NearAndFar() {
+  Scenario scenario;
+  scenario.name = "near-and-far";
+  scenario.goal = {12.0, 0.0};
+  scenario.obstacles.push_back(Obstacle::MakeCircle({{2.5, 0.1}, 0.7}).value());
+  scenario.obstacles.push_back(Obstacle::MakeCircle({{9.0, -0.2}, 0.8}).value());
+  return scenario;
+}
+
+TEST(RrtExpert, TheMemoryAndLocalViewsPlanOnlyOnWhatTheLocalMapHasShown) {
+  const Scenario scenario = NearAndFar();
+  const LocalMap map;
+  for (const std::string view : {"global", "memory", "local"}) {
+    RrtParams params;
+    params.view = view;
+    RrtExpertPlanner expert(params);
+    expert.Reset(scenario, 2);
+    expert.Plan(AtOrigin(scenario, map));
+    // At the start the window (4.5 m ahead) holds the near disc only.
+    const std::size_t known_at_start = view == "global" ? 2 : 1;
+    EXPECT_EQ(expert.known_map().obstacles.size(), known_at_start) << view;
+    EXPECT_EQ(expert.stats().known_obstacles, view == "global" ? 0 : 1) << view;
+
+    // The whole walk: the far disc comes into view and the expert replans around it.
+    Lmpc lmpc;
+    LipWalker walker;
+    const EpisodeResult result = EpisodeRunner().Run(scenario, expert, lmpc, walker, 2);
+    EXPECT_EQ(result.outcome, Outcome::kSuccess) << view;
+    EXPECT_GE(result.min_clearance, 0.25) << view;
+    if (view == "global") {
+      EXPECT_EQ(expert.known_map().obstacles.size(), 2u);
+      EXPECT_EQ(expert.stats().view_replans, 0);
+    } else {
+      EXPECT_GE(expert.stats().view_replans, 1) << view;
+      // Near the goal the window (1.5 m behind) no longer holds the far disc, which ends 9.8 m
+      // along: memory keeps both, local neither.
+      EXPECT_EQ(expert.known_map().obstacles.size(), view == "memory" ? 2u : 0u) << view;
+    }
+  }
+}
+
+TEST(RrtExpert, AnUnknownViewIsRefusedWithTheNamesThereAre) {
+  RrtParams params;
+  params.view = "oracle";
+  const Status status = ValidateRrtParams(params);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("unknown RRT view 'oracle' (available: global, memory, local)"), std::string::npos);
 }
 
 }  // namespace

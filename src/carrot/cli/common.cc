@@ -35,6 +35,11 @@ void AddRrtOptions(CLI::App& command, RrtParams* rrt) {
   command.add_option("--rrt-margin", rrt->inflation_margin, "extra obstacle inflation beyond r_robot for planning, m")
       ->check(CLI::NonNegativeNumber);
   command.add_option("--rrt-lookahead", rrt->lookahead, "subgoal distance along the path, m")->check(CLI::PositiveNumber);
+  command
+      .add_option("--rrt-view", rrt->view,
+                  "what the expert plans on: global (the whole map, default), memory (every obstacle its local map has "
+                  "shown so far) or local (what its local map shows now); docs/evaluation.md")
+      ->check(CLI::IsMember(RrtViewNames()));
 }
 
 void AddWalkerOptions(CLI::App& command, WalkerOptions* walker) {

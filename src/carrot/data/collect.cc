@@ -92,6 +92,7 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   a["rrt_candidates"] = std::to_string(rrt.candidates);
   a["rrt_inflation_m"] = Number(rrt.robot_radius + rrt.inflation_margin);
   a["rrt_lookahead_m"] = Number(rrt.lookahead);
+  a["rrt_view"] = rrt.view;
   a["walker"] = "lip";
   a["mpc_rate_hz"] = Number(options.episode.mpc_rate_hz);
   a["max_steps"] = std::to_string(options.episode.max_steps);

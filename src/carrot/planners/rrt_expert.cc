@@ -55,11 +55,16 @@ Eigen::Vector2d ToPoint(const ob::State* state) {
 }  // namespace
 
 std::vector<std::string> RrtAlgorithmNames() { return {"rrt", "rrtstar", "rrtconnect"}; }
+std::vector<std::string> RrtViewNames() { return {"global", "memory", "local"}; }
 
 Status ValidateRrtParams(const RrtParams& params) {
   const auto names = RrtAlgorithmNames();
   if (std::find(names.begin(), names.end(), params.algorithm) == names.end()) {
     return Status::Error("unknown RRT algorithm '" + params.algorithm + "' (available: rrt, rrtstar, rrtconnect)");
+  }
+  const auto views = RrtViewNames();
+  if (std::find(views.begin(), views.end(), params.view) == views.end()) {
+    return Status::Error("unknown RRT view '" + params.view + "' (available: global, memory, local)");
   }
   if (!(params.range > 0.0) || !(params.resolution > 0.0) || params.iterations < 1 || params.candidates < 1 || !(params.lookahead > 0.0) ||
       !(params.time_limit > 0.0) || params.inflation_margin < 0.0) {
@@ -184,6 +189,9 @@ RrtExpertPlanner::RrtExpertPlanner(const RrtParams& params) : params_(params), p
 
 void RrtExpertPlanner::Reset(const Scenario& scenario, uint64_t seed) {
   scenario_ = scenario;
+  known_ = scenario;
+  known_ids_.assign(scenario.obstacles.size(), 0);
+  if (params_.view != "global") known_.obstacles.clear();
   seed_ = seed;
   path_.clear();
   arc_.clear();
@@ -200,7 +208,7 @@ bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from, double extra_inflatio
   double best_length = std::numeric_limits<double>::infinity();
   for (int candidate = 0; candidate < params_.candidates; ++candidate) {
     const uint64_t mixed = MixSeed(seed_, static_cast<uint64_t>(attempts_) * 1024 + static_cast<uint64_t>(candidate));
-    auto path = planner_.Plan(scenario_, from, static_cast<uint32_t>(mixed & 0xffffffffu), extra_inflation);
+    auto path = planner_.Plan(known_, from, static_cast<uint32_t>(mixed & 0xffffffffu), extra_inflation);
     if (!path.ok()) continue;
     double length = 0.0;
     for (std::size_t i = 1; i < path->size(); ++i) length += ((*path)[i] - (*path)[i - 1]).norm();
@@ -225,6 +233,30 @@ bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from, double extra_inflatio
   progress_ = 0.0;
   history_.clear();
   return true;
+}
+
+bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker) {
+  if (params_.view == "global") return false;
+  bool changed = false;
+  std::vector<Obstacle> one;
+  for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+    if (known_ids_[i] && params_.view == "memory") continue;  // memory only grows
+    one.assign(1, scenario_.obstacles[i]);
+    ComputeLocalMap(one, walker.com.position, walker.heading, OccupancyGridParams{}, &window_);
+    const char seen = window_.visible_obstacles > 0 ? 1 : 0;
+    if (seen != known_ids_[i]) {
+      known_ids_[i] = seen;
+      changed = true;
+    }
+  }
+  if (changed) {
+    known_.obstacles.clear();
+    for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+      if (known_ids_[i]) known_.obstacles.push_back(scenario_.obstacles[i]);
+    }
+  }
+  stats_.known_obstacles = static_cast<int>(known_.obstacles.size());
+  return changed;
 }
 
 double RrtExpertPlanner::Project(const Eigen::Vector2d& point, double* distance) {
@@ -263,6 +295,11 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   const bool may_replan = attempts_ < params_.max_replans;
 
   const double extra = observation.extra_clearance;
+  if (UpdateKnownMap(walker) && !path_.empty()) {
+    // A plan on a map that has changed: plan again on what is known now (keep the old path if
+    // that finds none).
+    if (Replan(position, extra)) ++stats_.view_replans;
+  }
   if (path_.empty() && may_replan) Replan(position, extra);
   if (!path_.empty()) {
     double distance = 0.0;
@@ -285,7 +322,7 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   const double clearance = params_.robot_radius + params_.line_of_sight_margin;
   double ahead = progress_ + params_.lookahead;
   Eigen::Vector2d subgoal = PointAt(ahead);
-  while (ahead > progress_ + params_.resolution && !planner_.SegmentClear(scenario_, position, subgoal, clearance)) {
+  while (ahead > progress_ + params_.resolution && !planner_.SegmentClear(known_, position, subgoal, clearance)) {
     ahead = std::max(progress_ + params_.resolution, ahead - 0.25);
     subgoal = PointAt(ahead);
   }

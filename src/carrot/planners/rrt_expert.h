@@ -7,6 +7,15 @@
 // LMPC then follows. It replans when the robot strays from the path or stops making progress
 // along it.
 //
+// What the expert knows of the map (`view`, ours, an experiment; SPEC 9's expert plans on the
+// global map): `global`, every obstacle of the scenario; `memory`, every obstacle that has
+// overlapped the robot's local map (SPEC 3's 6 x 6 m window around the pose it observes) at some
+// step of the episode so far, each known whole once any part of it was in the window; `local`,
+// the obstacles in the window at this step. With `memory` and `local` it replans whenever the set
+// of known obstacles changes (those replans are not limited by max_replans), and the line-of-sight
+// check of the subgoal looks only at known obstacles. The policy sees the same window as a grid,
+// without memory; so `local` is about the policy's information, `memory` a robot that maps.
+//
 // Reproducibility: every random number OMPL's planner uses comes from a sampler seeded from
 // (episode seed, replan count); the planner is stopped by an iteration budget rather than a
 // clock (a wall-time cap only guards against pathological cases), and path shortcutting is
@@ -16,6 +25,7 @@
 #include <vector>
 
 #include "carrot/core/status.h"
+#include "carrot/perception/occupancy_grid.h"
 #include "carrot/planners/subgoal_planner.h"
 
 namespace carrot {
@@ -37,17 +47,21 @@ struct RrtParams {
   int stall_steps = 10;              // replan when the path progress grew < stall_progress ...
   double stall_progress = 0.3;       // ... m over this many steps
   int max_replans = 30;              // per episode; past it the expert keeps its last path
+  std::string view = "global";       // global | memory | local (above)
   SubgoalParams subgoal;
 };
 
-// Names accepted by RrtParams::algorithm.
+// Names accepted by RrtParams::algorithm and RrtParams::view.
 std::vector<std::string> RrtAlgorithmNames();
+std::vector<std::string> RrtViewNames();
 Status ValidateRrtParams(const RrtParams& params);
 
 struct RrtStats {
   int plans = 0;           // successful plans this episode
   int failures = 0;        // plans that found no exact path within the budget
   int replans = 0;         // plans after the first
+  int view_replans = 0;    // plans made because the known obstacles changed (view memory, local)
+  int known_obstacles = 0;  // obstacles the expert knows at its last step
   double plan_ms_total = 0.0;
   double path_length = 0.0;  // of the current path, m
 };
@@ -81,9 +95,13 @@ class RrtExpertPlanner final : public SubgoalPlanner {
 
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
   const RrtStats& stats() const { return stats_; }
+  // The obstacles it plans on (all of the scenario's with view global).
+  const Scenario& known_map() const { return known_; }
 
  private:
   bool Replan(const Eigen::Vector2d& from, double extra_inflation);
+  // Updates known_ from what the window around `walker` shows; true when the set changed.
+  bool UpdateKnownMap(const WalkerState& walker);
   // Arc length of the projection of `point` onto the path, searched forward from the current
   // segment; sets *distance to the distance from the path.
   double Project(const Eigen::Vector2d& point, double* distance);
@@ -92,6 +110,9 @@ class RrtExpertPlanner final : public SubgoalPlanner {
   RrtParams params_;
   PathPlanner planner_;
   Scenario scenario_;
+  Scenario known_;              // scenario_ with only the obstacles the view knows
+  std::vector<char> known_ids_;  // per obstacle of scenario_: known (view memory, local)
+  LocalMap window_;             // scratch for the visibility test
   uint64_t seed_ = 0;
   std::vector<Eigen::Vector2d> path_;
   std::vector<double> arc_;     // cumulative arc length at each path vertex

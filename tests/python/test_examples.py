@@ -1,0 +1,89 @@
+"""The analysis scripts of examples/ on hand-made inputs whose figures are worked out by hand."""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+EXAMPLES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples")
+
+
+def run_example(name, *arguments):
+    return subprocess.run([sys.executable, os.path.join(EXAMPLES, name), *arguments], capture_output=True, text=True)
+
+
+def write_json(path, value):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        json.dump(value, f)
+
+
+def step(turn_rate, velocity, heading=0.0):
+    return {"turn_rate": turn_rate, "velocity": velocity, "heading": heading}
+
+
+class SpeedCap(unittest.TestCase):
+    def test_bound_speed_and_share_match_the_hand_computed_figures(self):
+        k = 3.6 / math.pi
+        with tempfile.TemporaryDirectory() as folder:
+            # Policy: steps after the first turn at 0.1 and 0.3 rad/s, walking 0.6 and 0.5 m/s
+            # forward (the second along a heading of pi/2). Expert: no turn, 0.75 m/s.
+            policy = [step(0.0, [0.0, 0.0]), step(0.1, [0.6, 0.05]), step(-0.3, [0.0, 0.5], math.pi / 2)]
+            expert = [step(0.0, [0.0, 0.0]), step(0.0, [0.75, 0.0]), step(0.0, [0.75, 0.0])]
+            for method, steps in (("sac-demo", policy), ("rrt-lmpc", expert)):
+                write_json(os.path.join(folder, "traces", method, "train", "train-00-trial0.json"),
+                           {"scenario": "train-00", "outcome": "success", "steps_detail": steps})
+            # A scenario only the expert solved is left out of both.
+            write_json(os.path.join(folder, "traces", "rrt-lmpc", "train", "train-01-trial0.json"),
+                       {"scenario": "train-01", "outcome": "success", "steps_detail": [step(0.0, [0.0, 0.0]), step(1.0, [0.1, 0.0])]})
+            result = run_example("speed_cap.py", folder, "--suites", "train")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            policy_bound = 0.8 - k * (0.1 + 0.3) / 2  # 0.5708
+            policy_speed = (0.6 + 0.5) / 2
+            self.assertIn(f"| train | 1 | sac-demo (2 steps) | 0.200 | {policy_bound:.3f} | {policy_speed:.3f} | "
+                          f"{policy_bound - policy_speed:.3f} |", result.stdout)
+            self.assertIn("| train | 1 | rrt-lmpc (2 steps) | 0.000 | 0.800 | 0.750 | 0.050 |", result.stdout)
+            share = (0.8 - policy_bound) / (0.75 - policy_speed)
+            self.assertIn(f"rrt-lmpc walks {0.75 - policy_speed:.3f} m/s faster; its higher bound accounts for "
+                          f"{0.8 - policy_bound:.3f} m/s ({100 * share:.0f} %)", result.stdout)
+
+    def test_a_folder_without_traces_is_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            result = run_example("speed_cap.py", folder)
+            self.assertNotEqual(result.returncode, 0)
+            self.assertIn("no traces/ folder", result.stderr)
+
+
+def run_json(episodes, path_ratio=1.0):
+    return {"episodes": [{"scenario": s, "trial": t, "outcome": o, "time_s": time} for s, t, o, time in episodes],
+            "mean_steps": 10.0, "collisions": 0,
+            "diagnostics": {"path_ratio": path_ratio, "turn_rate_change_mean": 0.01, "discounted_return": 90.0}}
+
+
+class CompareRuns(unittest.TestCase):
+    def test_time_ratio_is_the_mean_over_the_pairs_both_solved(self):
+        with tempfile.TemporaryDirectory() as folder:
+            reference = os.path.join(folder, "reference.json")
+            other = os.path.join(folder, "other.json")
+            write_json(reference, run_json([("a", 0, "success", 10.0), ("b", 0, "success", 20.0), ("c", 0, "timeout", 60.0)]))
+            # 8 / 10 and 30 / 20 are the pairs; c failed in the reference.
+            write_json(other, run_json([("a", 0, "success", 8.0), ("b", 0, "success", 30.0), ("c", 0, "success", 12.0)]))
+            result = run_example("compare_runs.py", reference, other)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("| other.json | 100.0 | 1.150 (2) | 10.0 | 1.000 | 0.010 | 90.00 | 0 |", result.stdout)
+
+    def test_a_run_of_another_suite_is_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            reference = os.path.join(folder, "reference.json")
+            other = os.path.join(folder, "other.json")
+            write_json(reference, run_json([("a", 0, "success", 10.0)]))
+            write_json(other, run_json([("z", 0, "success", 10.0)]))
+            result = run_example("compare_runs.py", reference, other)
+            self.assertNotEqual(result.returncode, 0)
+            self.assertIn("episode ('z', 0) is not in", result.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
