@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <c10/util/Logging.h>
+
 #include "carrot/learn/replay.h"
 #include "carrot/train/run_common.h"
 #include "fuzz_input.h"
@@ -51,6 +53,10 @@ carrot::Status WriteSeeds(const std::string& folder) {
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   torch::set_num_threads(1);
+  // Every c10::Error captures and symbolises a C++ backtrace (dladdr per frame), and LibTorch
+  // throws one for nearly every corrupt archive: that was two thirds of a run. The harness keeps
+  // the messages and drops the backtraces, which carrot's loaders cut off (they keep the first line).
+  c10::SetStackTraceFetcher([] { return std::string(); });
   carrot::fuzz::WriteSeedsIfAsked(WriteSeeds);
   return 0;
 }

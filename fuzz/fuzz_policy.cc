@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <c10/util/Logging.h>
+
 #include "carrot/learn/networks.h"
 #include "carrot/learn/policy.h"
 #include "carrot/learn/sac.h"
@@ -31,6 +33,10 @@ carrot::Status WriteSeeds(const std::string& folder) {
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   carrot::learn::SetTorchThreads(1);
+  // Every c10::Error captures and symbolises a C++ backtrace (dladdr per frame), and LibTorch
+  // throws one for nearly every corrupt archive: that was two thirds of a run. The harness keeps
+  // the messages and drops the backtraces, which carrot's loaders cut off (they keep the first line).
+  c10::SetStackTraceFetcher([] { return std::string(); });
   carrot::fuzz::WriteSeedsIfAsked(WriteSeeds);
   return 0;
 }

@@ -51,9 +51,9 @@ if [[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]]; then export ASAN_SYMBOLIZER_PA
 # frame past the sanitizers, libFuzzer, libc and the C++ library lies in libhdf5 or LibTorch is
 # that library's own (corrupt metadata it parses): carrot cannot fix it, docs/fuzzing.md lists
 # what was seen. An uncaught exception is always carrot's (it should have become a status).
-classify() {  # harness artifact -> carrot | third-party | unreproduced
+classify() {  # harness artifact [limit flags...] -> carrot | third-party | unreproduced
   local report
-  if report=$(timeout 300 "$1" -timeout=25 -rss_limit_mb=2560 "$2" 2>&1); then
+  if report=$(timeout 300 "$1" "${@:3}" "$2" 2>&1); then
     echo unreproduced
   elif grep -q "terminate called" <<<"$report"; then
     echo carrot
@@ -83,12 +83,18 @@ for target in "${TARGETS[@]}"; do
   # the tiny-network seed's and reach the same loader code (its weights are data). Capping the
   # input length at 32 KB keeps the tiny seed and the broken ones whole and fuzzes that much faster.
   if [[ $target == policy ]]; then dict+=(-max_len=32768); fi
+  # -timeout: seconds one input may take (a hang); -rss_limit_mb: memory of the process, and by
+  # default of one allocation (a huge allocation); both are findings. The LibTorch harnesses'
+  # inputs are at most 32 KB, yet LibTorch's unpickler reserves whatever length a corrupt record
+  # states: up to 2.5 GB it zero-fills it (30 s per input, which held the checkpoint harness at
+  # about 150 executions a second). An allocation over 256 MB is their finding instead.
+  limits=(-timeout=25 -rss_limit_mb=2560)
+  if [[ $target == policy || $target == checkpoint ]]; then limits+=(-malloc_limit_mb=256); fi
   # Fork mode: a crash ends one child, not the run, so one budget finds more than one thing.
-  # -timeout: seconds one input may take (a hang); -rss_limit_mb: memory of the process (a huge
-  # allocation); both are findings. -use_value_profile guides mutations by the operands of
-  # comparisons (it found the run JSON's out-of-range seed).
+  # -use_value_profile guides mutations by the operands of comparisons (it found the run JSON's
+  # out-of-range seed).
   "$binary" "$scratch/$target" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
-    -max_total_time="$BUDGET" -timeout=25 -rss_limit_mb=2560 -use_value_profile=1 -detect_leaks="$LEAKS" \
+    -max_total_time="$BUDGET" "${limits[@]}" -use_value_profile=1 -detect_leaks="$LEAKS" \
     -artifact_prefix="$findings/" "${dict[@]}" >"$log" 2>&1 || true
   last=$(grep -E '^#[0-9]+: ' "$log" | tail -1)
   executions=$(sed -E 's/^#([0-9]+):.*/\1/' <<<"$last")
@@ -99,7 +105,7 @@ for target in "${TARGETS[@]}"; do
   flaky=0
   for artifact in "$findings"/crash-* "$findings"/timeout-* "$findings"/oom-* "$findings"/leak-*; do
     [[ -f "$artifact" ]] || continue
-    case $(classify "$binary" "$artifact") in
+    case $(classify "$binary" "$artifact" "${limits[@]}") in
       third-party) mkdir -p "$findings/third-party" && mv "$artifact" "$findings/third-party/" && external=$((external + 1)) ;;
       unreproduced) mkdir -p "$findings/unreproduced" && mv "$artifact" "$findings/unreproduced/" && flaky=$((flaky + 1)) ;;
       *) found=$((found + 1)) ;;
