@@ -315,7 +315,7 @@ TEST(Cli, RunRrtLmpcJson) {
   EXPECT_NE(RunCarrot("run --planner rrt-lmpc --rrt-algorithm prm --suite train", true).exit_code, 0);
 
   // The expert that plans only on what its local map shows walks other paths (measured: 100 %,
-  // 36.2 mean steps over 4 trials against the global expert's 35.7).
+  // 36.5 mean steps over 4 trials against the global expert's 35.7).
   const CommandResult local = RunCarrot("run --planner rrt-lmpc --rrt-view local --suite train --trials 1 --quiet --json", false);
   ASSERT_EQ(local.exit_code, 0);
   const auto local_json = nlohmann::json::parse(local.output);

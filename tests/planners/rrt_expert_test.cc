@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -206,6 +207,33 @@ TEST(RrtExpert, TheMemoryAndLocalViewsPlanOnlyOnWhatTheLocalMapHasShown) {
       // along: memory keeps both, local neither.
       EXPECT_EQ(expert.known_map().obstacles.size(), view == "memory" ? 2u : 0u) << view;
     }
+  }
+}
+
+TEST(RrtExpert, TheLocalViewKnowsOnlyThePartOfAWallInItsWindow) {
+  // A wall 10 m long, 3 m ahead, across the way; the window spans 3 m to each side.
+  Scenario scenario;
+  scenario.name = "long-wall";
+  scenario.goal = {8.0, 0.0};
+  scenario.obstacles.push_back(Obstacle::MakePolygon({{{3.0, -5.0}, {3.3, -5.0}, {3.3, 5.0}, {3.0, 5.0}}}).value());
+  const LocalMap map;
+  for (const std::string view : {"memory", "local"}) {
+    RrtParams params;
+    params.view = view;
+    RrtExpertPlanner expert(params);
+    expert.Reset(scenario, 3);
+    expert.Plan(AtOrigin(scenario, map));
+    ASSERT_EQ(expert.known_map().obstacles.size(), 1u) << view;
+    const Obstacle& known = expert.known_map().obstacles[0];
+    ASSERT_EQ(known.type(), ShapeType::kPolygon);
+    double reach = 0.0;
+    for (const Eigen::Vector2d& v : known.polygon().vertices) reach = std::max(reach, std::abs(v.y()));
+    EXPECT_NEAR(reach, view == "memory" ? 5.0 : 3.0, 1e-9) << view;  // memory knows it whole
+    // Its first plan passes the known end of the wall, inside the window.
+    double widest = 0.0;
+    for (const Eigen::Vector2d& v : expert.path()) widest = std::max(widest, std::abs(v.y()));
+    if (view == "local") EXPECT_LT(widest, 5.0);
+    if (view == "memory") EXPECT_GT(widest, 5.0);
   }
 }
 

@@ -443,5 +443,20 @@ TEST(ShapeTypeTest, Names) {
   EXPECT_STREQ(ShapeTypeName(ShapeType::kPolygon), "polygon");
 }
 
+TEST(PolygonTest, IntersectionCutsAWallToTheWindow) {
+  // A 6 m wall 0.3 m thick across a 2 x 2 m window centred on the origin.
+  const Polygon wall{{{-3.0, -0.15}, {3.0, -0.15}, {3.0, 0.15}, {-3.0, 0.15}}};
+  const Polygon window{{{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}};
+  const std::vector<Polygon> parts = IntersectPolygons(wall, window);
+  ASSERT_EQ(parts.size(), 1u);
+  // Counter-clockwise, 2 m of the wall. Boost.Geometry computes the cut points on a rescaled
+  // integer grid, so they are off by up to about 1e-7 m (measured: area 0.59999988).
+  EXPECT_NEAR(SignedArea(parts[0].vertices), 2.0 * 0.3, 1e-6);
+  for (const Eigen::Vector2d& v : parts[0].vertices) EXPECT_LE(std::abs(v.x()), 1.0 + 1e-6);
+  EXPECT_TRUE(Obstacle::MakePolygon(parts[0]).ok());
+  const Polygon far{{{5.0, 5.0}, {6.0, 5.0}, {6.0, 6.0}}};
+  EXPECT_TRUE(IntersectPolygons(far, window).empty());
+}
+
 }  // namespace
 }  // namespace carrot

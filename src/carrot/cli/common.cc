@@ -38,7 +38,7 @@ void AddRrtOptions(CLI::App& command, RrtParams* rrt) {
   command
       .add_option("--rrt-view", rrt->view,
                   "what the expert plans on: global (the whole map, default), memory (every obstacle its local map has "
-                  "shown so far) or local (what its local map shows now); docs/evaluation.md")
+                  "shown so far) or local (what its local map shows now); docs/mdp.md")
       ->check(CLI::IsMember(RrtViewNames()));
 }
 

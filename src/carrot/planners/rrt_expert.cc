@@ -15,6 +15,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
+
 #include "carrot/core/angles.h"
 #include "carrot/world/generator.h"
 
@@ -249,14 +251,41 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker) {
       changed = true;
     }
   }
-  if (changed) {
+  if (changed || params_.view == "local") {
+    // The local view cuts each polygon to the window (its corners in the world frame, counter-
+    // clockwise); the parts move with the robot, so they are rebuilt every step.
+    const OccupancyGridParams grid;
+    const Eigen::Rotation2Dd to_world(walker.heading);
+    Polygon window;
+    for (const Eigen::Vector2d& corner : {Eigen::Vector2d(grid.ahead, grid.side), Eigen::Vector2d(-grid.behind, grid.side),
+                                         Eigen::Vector2d(-grid.behind, -grid.side), Eigen::Vector2d(grid.ahead, -grid.side)}) {
+      window.vertices.push_back(walker.com.position + to_world * corner);
+    }
     known_.obstacles.clear();
     for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
-      if (known_ids_[i]) known_.obstacles.push_back(scenario_.obstacles[i]);
+      if (!known_ids_[i]) continue;
+      const Obstacle& obstacle = scenario_.obstacles[i];
+      if (params_.view != "local" || obstacle.type() != ShapeType::kPolygon) {
+        known_.obstacles.push_back(obstacle);
+        continue;
+      }
+      for (const Polygon& part : IntersectPolygons(obstacle.polygon(), window)) {
+        auto piece = Obstacle::MakePolygon(part);
+        if (piece.ok()) known_.obstacles.push_back(std::move(piece).value());  // slivers are left out
+      }
     }
   }
   stats_.known_obstacles = static_cast<int>(known_.obstacles.size());
   return changed;
+}
+
+bool RrtExpertPlanner::RestOfPathClear(const Eigen::Vector2d& position, double clearance) const {
+  Eigen::Vector2d from = position;
+  for (std::size_t i = static_cast<std::size_t>(segment_) + 1; i < path_.size(); ++i) {
+    if (!planner_.SegmentClear(known_, from, path_[i], clearance)) return false;
+    from = path_[i];
+  }
+  return true;
 }
 
 double RrtExpertPlanner::Project(const Eigen::Vector2d& point, double* distance) {
@@ -295,7 +324,9 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   const bool may_replan = attempts_ < params_.max_replans;
 
   const double extra = observation.extra_clearance;
-  if (UpdateKnownMap(walker) && !path_.empty()) {
+  const bool map_changed = UpdateKnownMap(walker);
+  const double sight = params_.robot_radius + params_.line_of_sight_margin;
+  if (!path_.empty() && (map_changed || (params_.view == "local" && !RestOfPathClear(position, sight)))) {
     // A plan on a map that has changed: plan again on what is known now (keep the old path if
     // that finds none).
     if (Replan(position, extra)) ++stats_.view_replans;

@@ -11,10 +11,13 @@
 // global map): `global`, every obstacle of the scenario; `memory`, every obstacle that has
 // overlapped the robot's local map (SPEC 3's 6 x 6 m window around the pose it observes) at some
 // step of the episode so far, each known whole once any part of it was in the window; `local`,
-// the obstacles in the window at this step. With `memory` and `local` it replans whenever the set
-// of known obstacles changes (those replans are not limited by max_replans), and the line-of-sight
-// check of the subgoal looks only at known obstacles. The policy sees the same window as a grid,
-// without memory; so `local` is about the policy's information, `memory` a robot that maps.
+// what the window shows at this step: polygons cut to the window, circles and ellipses (at most
+// 2.2 m across in the embedded suites) whole. With `memory` and `local` it replans whenever the
+// set of known obstacles changes, and with `local` also when the rest of its path comes closer
+// than r_robot + line_of_sight_margin to what is known now (those replans are not limited by
+// max_replans); the line-of-sight check of the subgoal looks only at known obstacles. The policy
+// sees the same window as a grid, without memory; so `local` is about the policy's information,
+// `memory` a robot that maps whole shapes.
 //
 // Reproducibility: every random number OMPL's planner uses comes from a sampler seeded from
 // (episode seed, replan count); the planner is stopped by an iteration budget rather than a
@@ -102,6 +105,8 @@ class RrtExpertPlanner final : public SubgoalPlanner {
   bool Replan(const Eigen::Vector2d& from, double extra_inflation);
   // Updates known_ from what the window around `walker` shows; true when the set changed.
   bool UpdateKnownMap(const WalkerState& walker);
+  // True when the path from `position` on keeps `clearance` from every known obstacle.
+  bool RestOfPathClear(const Eigen::Vector2d& position, double clearance) const;
   // Arc length of the projection of `point` onto the path, searched forward from the current
   // segment; sets *distance to the distance from the path.
   double Project(const Eigen::Vector2d& point, double* distance);

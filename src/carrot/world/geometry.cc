@@ -25,6 +25,7 @@ BgPolygon ToBoost(const std::vector<Eigen::Vector2d>& vertices) {
 
 bool Finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
+
 // Minimum polygon area and edge length accepted, to refuse slivers and repeated vertices.
 constexpr double kMinArea = 1e-4;        // m^2
 constexpr double kMinEdgeLength = 1e-4;  // m
@@ -282,6 +283,18 @@ void Obstacle::ComputeBounds() {
       break;
     }
   }
+}
+
+std::vector<Polygon> IntersectPolygons(const Polygon& polygon, const Polygon& window) {
+  bg::model::multi_polygon<BgPolygon> parts;
+  bg::intersection(ToBoost(polygon.vertices), ToBoost(window.vertices), parts);
+  std::vector<Polygon> result;
+  for (const BgPolygon& part : parts) {
+    Polygon piece;
+    for (const BgPoint& p : part.outer()) piece.vertices.emplace_back(p.x(), p.y());
+    result.push_back(std::move(piece));
+  }
+  return result;
 }
 
 }  // namespace carrot

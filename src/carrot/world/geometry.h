@@ -89,5 +89,8 @@ Eigen::Vector2d ClosestPointOnEllipse(double a, double b, const Eigen::Vector2d&
 double SignedArea(const std::vector<Eigen::Vector2d>& vertices);
 bool PointInPolygon(const std::vector<Eigen::Vector2d>& vertices, const Eigen::Vector2d& point);
 BoundaryPoint PolygonBoundaryQuery(const std::vector<Eigen::Vector2d>& vertices, const Eigen::Vector2d& point);
+// The parts of `polygon` inside `window` (Boost.Geometry's intersection; both simple and
+// counter-clockwise), each as a polygon; none when they do not overlap.
+std::vector<Polygon> IntersectPolygons(const Polygon& polygon, const Polygon& window);
 
 }  // namespace carrot
