@@ -324,9 +324,10 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   const bool may_replan = attempts_ < params_.max_replans;
 
   const double extra = observation.extra_clearance;
+  // The line of sight to a subgoal, and to the rest of the path, must keep this from obstacles.
+  const double clearance = params_.robot_radius + params_.line_of_sight_margin;
   const bool map_changed = UpdateKnownMap(walker);
-  const double sight = params_.robot_radius + params_.line_of_sight_margin;
-  if (!path_.empty() && (map_changed || (params_.view == "local" && !RestOfPathClear(position, sight)))) {
+  if (!path_.empty() && (map_changed || (params_.view == "local" && !RestOfPathClear(position, clearance)))) {
     // A plan on a map that has changed: plan again on what is known now (keep the old path if
     // that finds none).
     if (Replan(position, extra)) ++stats_.view_replans;
@@ -350,7 +351,6 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   }
 
   // Look ahead along the path; pull the subgoal back while the straight line to it is blocked.
-  const double clearance = params_.robot_radius + params_.line_of_sight_margin;
   double ahead = progress_ + params_.lookahead;
   Eigen::Vector2d subgoal = PointAt(ahead);
   while (ahead > progress_ + params_.resolution && !planner_.SegmentClear(known_, position, subgoal, clearance)) {
