@@ -312,6 +312,39 @@ TEST(OccupancyGridTest, RandomShapesMatchTheBruteForceReference) {
   for (int s : shapes) EXPECT_GT(s, 20);
 }
 
+TEST(OccupancyGridTest, ObstacleInMapAgreesWithTheRasterisedCount) {
+  // ObstacleInMap tests the map's rectangle directly; ComputeLocalMap counts an obstacle when it
+  // occupies a cell. Random shapes around the robot, so that many cross the map's edges, with the
+  // default extents and with other ones.
+  GeneratorParams params;
+  params.center_min = 0.0;
+  params.center_max = 10.0;
+  DeterministicRng rng(7);
+  const Eigen::Vector2d position(5.0, 5.0);
+  OccupancyGridParams other;
+  other.ahead = 2.0;
+  other.behind = 1.0;
+  other.side = 1.5;
+  int in_map = 0, out_of_map = 0;
+  for (const OccupancyGridParams& grid : {OccupancyGridParams{}, other}) {
+    for (int trial = 0; trial < 300; ++trial) {
+      const double heading = rng.Uniform(-kPi, kPi);
+      const Obstacle obstacle = RandomObstacle(rng, params);
+      LocalMap map;
+      ComputeLocalMap({obstacle}, position, heading, grid, &map);
+      const bool inside = ObstacleInMap(obstacle, position, heading, grid);
+      EXPECT_EQ(inside, map.visible_obstacles == 1) << "trial " << trial << " ahead " << grid.ahead;
+      (inside ? in_map : out_of_map) += 1;
+    }
+  }
+  // Both answers occur often enough for the agreement to mean something.
+  EXPECT_GT(in_map, 100);
+  EXPECT_GT(out_of_map, 100);
+  // A disc just beyond the map's front edge (4.5 m ahead) is out, one touching it is in.
+  EXPECT_FALSE(ObstacleInMap(CircleAt({4.81, 0.0}, 0.3), {0.0, 0.0}, 0.0, OccupancyGridParams{}));
+  EXPECT_TRUE(ObstacleInMap(CircleAt({4.79, 0.0}, 0.3), {0.0, 0.0}, 0.0, OccupancyGridParams{}));
+}
+
 TEST(OccupancyGridTest, NonConvexPolygonNotchStaysFree) {
   // A U shape 2 m ahead: the notch (0.6 m wide, several cells) must stay free, the arms occupied.
   const Eigen::Vector2d position(2.0, 3.0);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -210,6 +211,28 @@ TEST(RrtExpert, TheMemoryAndLocalViewsPlanOnlyOnWhatTheLocalMapHasShown) {
   }
 }
 
+TEST(RrtExpert, TheViewUsesTheObservedWindowsExtents) {
+  // With the window grown to 10 m ahead, the far disc (9 m ahead) is in view from the start.
+  const Scenario scenario = NearAndFar();
+  const LocalMap map;
+  for (const std::string view : {"memory", "local"}) {
+    RrtParams params;
+    params.view = view;
+    RrtExpertPlanner expert(params);
+    expert.Reset(scenario, 2);
+    PlannerObservation observation = AtOrigin(scenario, map);
+    observation.grid.ahead = 10.0;
+    expert.Plan(observation);
+    EXPECT_EQ(expert.known_map().obstacles.size(), 2u) << view;
+    // Shrunk to 1 m ahead, the near disc (from 1.8 m ahead) is out of it too.
+    RrtExpertPlanner near_sighted(params);
+    near_sighted.Reset(scenario, 2);
+    observation.grid.ahead = 1.0;
+    near_sighted.Plan(observation);
+    EXPECT_EQ(near_sighted.known_map().obstacles.size(), 0u) << view;
+  }
+}
+
 TEST(RrtExpert, TheLocalViewKnowsOnlyThePartOfAWallInItsWindow) {
   // A wall 10 m long, 3 m ahead, across the way; the window spans 3 m to each side.
   Scenario scenario;
@@ -232,8 +255,11 @@ TEST(RrtExpert, TheLocalViewKnowsOnlyThePartOfAWallInItsWindow) {
     // Its first plan passes the known end of the wall, inside the window.
     double widest = 0.0;
     for (const Eigen::Vector2d& v : expert.path()) widest = std::max(widest, std::abs(v.y()));
-    if (view == "local") EXPECT_LT(widest, 5.0);
-    if (view == "memory") EXPECT_GT(widest, 5.0);
+    if (view == "local") {
+      EXPECT_LT(widest, 5.0);
+    } else {
+      EXPECT_GT(widest, 5.0);
+    }
   }
 }
 
@@ -243,6 +269,10 @@ TEST(RrtExpert, AnUnknownViewIsRefusedWithTheNamesThereAre) {
   const Status status = ValidateRrtParams(params);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("unknown RRT view 'oracle' (available: global, memory, local)"), std::string::npos);
+  // Constructing an expert with it is a programmer error (the CLI and MakeStack validate first).
+  EXPECT_THROW(RrtExpertPlanner{params}, std::invalid_argument);
+  EXPECT_FALSE(ParseRrtView("oracle").ok());
+  EXPECT_EQ(*ParseRrtView("local"), RrtView::kLocal);
 }
 
 }  // namespace

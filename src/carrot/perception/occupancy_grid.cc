@@ -62,6 +62,12 @@ double OriginSegmentDistance2(const Eigen::Vector2d& p, const Eigen::Vector2d& q
   return (p + t * d).squaredNorm();
 }
 
+// Does the disc of `radius` about `center` meet the box centred at q with half sizes h?
+bool CircleHitsBox(const Eigen::Vector2d& center, double radius, const Eigen::Vector2d& q, const Eigen::Vector2d& h) {
+  const Eigen::Vector2d nearest = center.cwiseMax(q - h).cwiseMin(q + h);
+  return (nearest - center).squaredNorm() <= radius * radius;
+}
+
 void RasteriseCircle(const Circle& circle, const Eigen::Vector2d& position, double heading, const GridFrame& frame,
                      OccupancyGrid* grid, bool* touched) {
   const Eigen::Vector2d center = ToLocal(circle.center - position, heading);
@@ -69,12 +75,9 @@ void RasteriseCircle(const Circle& circle, const Eigen::Vector2d& position, doub
   int row0, row1, col0, col1;
   if (!CellRange(frame, center - r, center + r, &row0, &row1, &col0, &col1)) return;
   const Eigen::Vector2d half(0.5 * frame.cell_x, 0.5 * frame.cell_y);
-  const double r2 = circle.radius * circle.radius;
   for (int row = row0; row <= row1; ++row) {
     for (int col = col0; col <= col1; ++col) {
-      const Eigen::Vector2d q = Center(frame, row, col);
-      const Eigen::Vector2d nearest = center.cwiseMax(q - half).cwiseMin(q + half);
-      if ((nearest - center).squaredNorm() <= r2) {
+      if (CircleHitsBox(center, circle.radius, Center(frame, row, col), half)) {
         grid->at(row, col) = 1;
         *touched = true;
       }
@@ -82,74 +85,107 @@ void RasteriseCircle(const Circle& circle, const Eigen::Vector2d& position, doub
   }
 }
 
+// An ellipse in the robot frame, ready to be tested against boxes of half sizes `half`: in the
+// ellipse's own frame scaled to the unit circle each box becomes a parallelogram, and the box
+// overlaps iff that parallelogram reaches within distance 1 of the origin.
+struct EllipseBoxTest {
+  EllipseBoxTest(const Ellipse& ellipse, const Eigen::Vector2d& position, double heading, const Eigen::Vector2d& half) {
+    center = ToLocal(ellipse.center - position, heading);
+    const double angle = ellipse.angle - heading;
+    const double c = std::cos(angle), s = std::sin(angle);
+    to_unit << c / ellipse.radii.x(), s / ellipse.radii.x(), -s / ellipse.radii.y(), c / ellipse.radii.y();
+    e1 = to_unit * Eigen::Vector2d(half.x(), 0.0);
+    e2 = to_unit * Eigen::Vector2d(0.0, half.y());
+    Eigen::Matrix2d edges;
+    edges << e1, e2;
+    edges_inverse = edges.inverse();
+    half_extent = {std::hypot(ellipse.radii.x() * c, ellipse.radii.y() * s),
+                   std::hypot(ellipse.radii.x() * s, ellipse.radii.y() * c)};
+  }
+  // Does the ellipse meet the box centred at robot-frame q?
+  bool Hits(const Eigen::Vector2d& q) const {
+    const Eigen::Vector2d m = to_unit * (q - center);
+    const Eigen::Vector2d st = edges_inverse * (-m);
+    if (std::abs(st.x()) <= 1.0 && std::abs(st.y()) <= 1.0) return true;
+    const Eigen::Vector2d corners[4] = {m - e1 - e2, m + e1 - e2, m + e1 + e2, m - e1 + e2};
+    for (int k = 0; k < 4; ++k) {
+      if (OriginSegmentDistance2(corners[k], corners[(k + 1) % 4]) <= 1.0) return true;
+    }
+    return false;
+  }
+
+  Eigen::Vector2d center;       // robot frame
+  Eigen::Vector2d half_extent;  // of the ellipse's axis-aligned bounding box
+  Eigen::Matrix2d to_unit, edges_inverse;
+  Eigen::Vector2d e1, e2;
+};
+
 void RasteriseEllipse(const Ellipse& ellipse, const Eigen::Vector2d& position, double heading,
                       const GridFrame& frame, OccupancyGrid* grid, bool* touched) {
-  // In the ellipse's own frame scaled to the unit circle, each cell square becomes a
-  // parallelogram; the cell overlaps iff that parallelogram reaches within distance 1 of the origin.
-  const Eigen::Vector2d center = ToLocal(ellipse.center - position, heading);
-  const double angle = ellipse.angle - heading;
-  const double c = std::cos(angle), s = std::sin(angle);
-  Eigen::Matrix2d to_unit;
-  to_unit << c / ellipse.radii.x(), s / ellipse.radii.x(), -s / ellipse.radii.y(), c / ellipse.radii.y();
-  const Eigen::Vector2d e1 = to_unit * Eigen::Vector2d(0.5 * frame.cell_x, 0.0);
-  const Eigen::Vector2d e2 = to_unit * Eigen::Vector2d(0.0, 0.5 * frame.cell_y);
-  Eigen::Matrix2d edges;
-  edges << e1, e2;
-  const Eigen::Matrix2d edges_inverse = edges.inverse();
-  const Eigen::Vector2d half_extent(std::hypot(ellipse.radii.x() * c, ellipse.radii.y() * s),
-                                    std::hypot(ellipse.radii.x() * s, ellipse.radii.y() * c));
+  const EllipseBoxTest test(ellipse, position, heading, {0.5 * frame.cell_x, 0.5 * frame.cell_y});
   int row0, row1, col0, col1;
-  if (!CellRange(frame, center - half_extent, center + half_extent, &row0, &row1, &col0, &col1)) return;
+  if (!CellRange(frame, test.center - test.half_extent, test.center + test.half_extent, &row0, &row1, &col0, &col1)) return;
   for (int row = row0; row <= row1; ++row) {
     for (int col = col0; col <= col1; ++col) {
-      const Eigen::Vector2d m = to_unit * (Center(frame, row, col) - center);
-      const Eigen::Vector2d st = edges_inverse * (-m);
-      bool overlap = std::abs(st.x()) <= 1.0 && std::abs(st.y()) <= 1.0;
-      if (!overlap) {
-        const Eigen::Vector2d corners[4] = {m - e1 - e2, m + e1 - e2, m + e1 + e2, m - e1 + e2};
-        for (int k = 0; k < 4 && !overlap; ++k) overlap = OriginSegmentDistance2(corners[k], corners[(k + 1) % 4]) <= 1.0;
-      }
-      if (overlap) {
+      if (test.Hits(Center(frame, row, col))) {
         grid->at(row, col) = 1;
         *touched = true;
       }
     }
   }
+}
+
+// Does the polygon with robot-frame vertices v[0..count) meet the box centred at q with half
+// sizes h? (q inside the polygon, or an edge through the box.)
+bool PolygonHitsBox(const Eigen::Vector2d* v, int count, const Eigen::Vector2d& q, const Eigen::Vector2d& h) {
+  bool inside = false;
+  for (int i = 0, j = count - 1; i < count; j = i++) {
+    const Eigen::Vector2d& a = v[i];
+    const Eigen::Vector2d& b = v[j];
+    if (SegmentHitsBox(a, b, q, h)) return true;
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+  }
+  return inside;
+}
+
+constexpr int kMaxVertices = 64;
+
+// The polygon's vertices in the robot frame (at most kMaxVertices) and their bounding box.
+int ToLocalVertices(const Polygon& polygon, const Eigen::Vector2d& position, double heading,
+                    std::array<Eigen::Vector2d, kMaxVertices>* local, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+  const int count = std::min<int>(kMaxVertices, static_cast<int>(polygon.vertices.size()));
+  *lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  *hi = -*lo;
+  for (int i = 0; i < count; ++i) {
+    (*local)[i] = ToLocal(polygon.vertices[i] - position, heading);
+    *lo = lo->cwiseMin((*local)[i]);
+    *hi = hi->cwiseMax((*local)[i]);
+  }
+  return count;
 }
 
 void RasterisePolygon(const Polygon& polygon, const Eigen::Vector2d& position, double heading,
                       const GridFrame& frame, OccupancyGrid* grid, bool* touched) {
-  constexpr int kMaxVertices = 64;
-  std::array<Eigen::Vector2d, kMaxVertices> local_storage;
-  const int count = std::min<int>(kMaxVertices, static_cast<int>(polygon.vertices.size()));
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d hi = -lo;
-  for (int i = 0; i < count; ++i) {
-    local_storage[i] = ToLocal(polygon.vertices[i] - position, heading);
-    lo = lo.cwiseMin(local_storage[i]);
-    hi = hi.cwiseMax(local_storage[i]);
-  }
+  std::array<Eigen::Vector2d, kMaxVertices> local;
+  Eigen::Vector2d lo, hi;
+  const int count = ToLocalVertices(polygon, position, heading, &local, &lo, &hi);
   int row0, row1, col0, col1;
   if (!CellRange(frame, lo, hi, &row0, &row1, &col0, &col1)) return;
   const Eigen::Vector2d half(0.5 * frame.cell_x, 0.5 * frame.cell_y);
   for (int row = row0; row <= row1; ++row) {
     for (int col = col0; col <= col1; ++col) {
-      const Eigen::Vector2d q = Center(frame, row, col);
-      bool inside = false;
-      bool overlap = false;
-      for (int i = 0, j = count - 1; i < count; j = i++) {
-        const Eigen::Vector2d& a = local_storage[i];
-        const Eigen::Vector2d& b = local_storage[j];
-        if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
-          inside = !inside;
-        if (!overlap) overlap = SegmentHitsBox(a, b, q, half);
-      }
-      if (inside || overlap) {
+      if (PolygonHitsBox(local.data(), count, Center(frame, row, col), half)) {
         grid->at(row, col) = 1;
         *touched = true;
       }
     }
   }
+}
+
+// The map's reach from the CoM: its farthest corner bounds what can touch it.
+double MapReach(const OccupancyGridParams& params) {
+  return std::hypot(std::max(params.ahead, params.behind), params.side);
 }
 
 }  // namespace
@@ -173,8 +209,7 @@ void ComputeLocalMap(const std::vector<Obstacle>& obstacles, const Eigen::Vector
   map->grid.Clear();
   map->visible_obstacles = 0;
   map->nearest_obstacle_distance = params.obstacle_distance_cap;
-  // The map is a rectangle around the CoM; its farthest corner bounds what can touch it.
-  const double reach = std::hypot(std::max(params.ahead, params.behind), params.side);
+  const double reach = MapReach(params);
   for (const auto& obstacle : obstacles) {
     if ((obstacle.bounding_center() - position).norm() > reach + obstacle.bounding_radius()) continue;
     bool touched = false;
@@ -189,6 +224,26 @@ void ComputeLocalMap(const std::vector<Obstacle>& obstacles, const Eigen::Vector
       map->nearest_obstacle_distance = std::min(map->nearest_obstacle_distance, distance);
     }
   }
+}
+
+bool ObstacleInMap(const Obstacle& obstacle, const Eigen::Vector2d& position, double heading,
+                   const OccupancyGridParams& params) {
+  if ((obstacle.bounding_center() - position).norm() > MapReach(params) + obstacle.bounding_radius()) return false;
+  // The cells tile the map's rectangle, so an obstacle overlaps a cell iff it overlaps the rectangle.
+  const Eigen::Vector2d q(0.5 * (params.ahead - params.behind), 0.0);
+  const Eigen::Vector2d half(0.5 * (params.ahead + params.behind), params.side);
+  switch (obstacle.type()) {
+    case ShapeType::kCircle:
+      return CircleHitsBox(ToLocal(obstacle.circle().center - position, heading), obstacle.circle().radius, q, half);
+    case ShapeType::kEllipse: return EllipseBoxTest(obstacle.ellipse(), position, heading, half).Hits(q);
+    case ShapeType::kPolygon: {
+      std::array<Eigen::Vector2d, kMaxVertices> local;
+      Eigen::Vector2d lo, hi;
+      const int count = ToLocalVertices(obstacle.polygon(), position, heading, &local, &lo, &hi);
+      return PolygonHitsBox(local.data(), count, q, half);
+    }
+  }
+  return false;
 }
 
 }  // namespace carrot

@@ -55,4 +55,9 @@ Eigen::Vector2d CellCenter(int row, int col, const OccupancyGridParams& params);
 void ComputeLocalMap(const std::vector<Obstacle>& obstacles, const Eigen::Vector2d& position, double heading,
                      const OccupancyGridParams& params, LocalMap* map);
 
+// True when `obstacle` overlaps the map around `position` and `heading`, i.e. when
+// ComputeLocalMap would count it in visible_obstacles; tests the map's rectangle directly.
+bool ObstacleInMap(const Obstacle& obstacle, const Eigen::Vector2d& position, double heading,
+                   const OccupancyGridParams& params);
+
 }  // namespace carrot

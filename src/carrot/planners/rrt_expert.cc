@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -59,15 +60,19 @@ Eigen::Vector2d ToPoint(const ob::State* state) {
 std::vector<std::string> RrtAlgorithmNames() { return {"rrt", "rrtstar", "rrtconnect"}; }
 std::vector<std::string> RrtViewNames() { return {"global", "memory", "local"}; }
 
+StatusOr<RrtView> ParseRrtView(const std::string& name) {
+  if (name == "global") return RrtView::kGlobal;
+  if (name == "memory") return RrtView::kMemory;
+  if (name == "local") return RrtView::kLocal;
+  return Status::Error("unknown RRT view '" + name + "' (available: global, memory, local)");
+}
+
 Status ValidateRrtParams(const RrtParams& params) {
   const auto names = RrtAlgorithmNames();
   if (std::find(names.begin(), names.end(), params.algorithm) == names.end()) {
     return Status::Error("unknown RRT algorithm '" + params.algorithm + "' (available: rrt, rrtstar, rrtconnect)");
   }
-  const auto views = RrtViewNames();
-  if (std::find(views.begin(), views.end(), params.view) == views.end()) {
-    return Status::Error("unknown RRT view '" + params.view + "' (available: global, memory, local)");
-  }
+  if (auto view = ParseRrtView(params.view); !view.ok()) return view.status();
   if (!(params.range > 0.0) || !(params.resolution > 0.0) || params.iterations < 1 || params.candidates < 1 || !(params.lookahead > 0.0) ||
       !(params.time_limit > 0.0) || params.inflation_margin < 0.0) {
     return Status::Error("RRT parameters must be positive (range, resolution, iterations, candidates, lookahead, time limit)");
@@ -187,13 +192,22 @@ StatusOr<std::vector<Eigen::Vector2d>> PathPlanner::Plan(const Scenario& scenari
   return path;
 }
 
-RrtExpertPlanner::RrtExpertPlanner(const RrtParams& params) : params_(params), planner_(params) {}
+namespace {
+RrtView ViewOrThrow(const std::string& name) {
+  auto view = ParseRrtView(name);
+  if (!view.ok()) throw std::invalid_argument(view.status().message());
+  return *view;
+}
+}  // namespace
+
+RrtExpertPlanner::RrtExpertPlanner(const RrtParams& params)
+    : params_(params), view_(ViewOrThrow(params.view)), planner_(params) {}
 
 void RrtExpertPlanner::Reset(const Scenario& scenario, uint64_t seed) {
   scenario_ = scenario;
   known_ = scenario;
   known_ids_.assign(scenario.obstacles.size(), 0);
-  if (params_.view != "global") known_.obstacles.clear();
+  if (view_ != RrtView::kGlobal) known_.obstacles.clear();
   seed_ = seed;
   path_.clear();
   arc_.clear();
@@ -237,24 +251,20 @@ bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from, double extra_inflatio
   return true;
 }
 
-bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker) {
-  if (params_.view == "global") return false;
+bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const OccupancyGridParams& grid) {
+  if (view_ == RrtView::kGlobal) return false;
   bool changed = false;
-  std::vector<Obstacle> one;
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
-    if (known_ids_[i] && params_.view == "memory") continue;  // memory only grows
-    one.assign(1, scenario_.obstacles[i]);
-    ComputeLocalMap(one, walker.com.position, walker.heading, OccupancyGridParams{}, &window_);
-    const char seen = window_.visible_obstacles > 0 ? 1 : 0;
+    if (known_ids_[i] && view_ == RrtView::kMemory) continue;  // memory only grows
+    const char seen = ObstacleInMap(scenario_.obstacles[i], walker.com.position, walker.heading, grid) ? 1 : 0;
     if (seen != known_ids_[i]) {
       known_ids_[i] = seen;
       changed = true;
     }
   }
-  if (changed || params_.view == "local") {
+  if (changed || view_ == RrtView::kLocal) {
     // The local view cuts each polygon to the window (its corners in the world frame, counter-
     // clockwise); the parts move with the robot, so they are rebuilt every step.
-    const OccupancyGridParams grid;
     const Eigen::Rotation2Dd to_world(walker.heading);
     Polygon window;
     for (const Eigen::Vector2d& corner : {Eigen::Vector2d(grid.ahead, grid.side), Eigen::Vector2d(-grid.behind, grid.side),
@@ -265,7 +275,7 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker) {
     for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
       if (!known_ids_[i]) continue;
       const Obstacle& obstacle = scenario_.obstacles[i];
-      if (params_.view != "local" || obstacle.type() != ShapeType::kPolygon) {
+      if (view_ != RrtView::kLocal || obstacle.type() != ShapeType::kPolygon) {
         known_.obstacles.push_back(obstacle);
         continue;
       }
@@ -326,8 +336,8 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   const double extra = observation.extra_clearance;
   // The line of sight to a subgoal, and to the rest of the path, must keep this from obstacles.
   const double clearance = params_.robot_radius + params_.line_of_sight_margin;
-  const bool map_changed = UpdateKnownMap(walker);
-  if (!path_.empty() && (map_changed || (params_.view == "local" && !RestOfPathClear(position, clearance)))) {
+  const bool map_changed = UpdateKnownMap(walker, observation.grid);
+  if (!path_.empty() && (map_changed || (view_ == RrtView::kLocal && !RestOfPathClear(position, clearance)))) {
     // A plan on a map that has changed: plan again on what is known now (keep the old path if
     // that finds none).
     if (Replan(position, extra)) ++stats_.view_replans;

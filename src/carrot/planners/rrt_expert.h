@@ -57,6 +57,10 @@ struct RrtParams {
 // Names accepted by RrtParams::algorithm and RrtParams::view.
 std::vector<std::string> RrtAlgorithmNames();
 std::vector<std::string> RrtViewNames();
+
+enum class RrtView { kGlobal, kMemory, kLocal };
+// RrtParams::view parsed; an error names the views there are.
+StatusOr<RrtView> ParseRrtView(const std::string& name);
 Status ValidateRrtParams(const RrtParams& params);
 
 struct RrtStats {
@@ -91,6 +95,7 @@ class PathPlanner {
 
 class RrtExpertPlanner final : public SubgoalPlanner {
  public:
+  // `params` must pass ValidateRrtParams (an unknown view throws std::invalid_argument).
   explicit RrtExpertPlanner(const RrtParams& params = {});
   std::string name() const override { return "rrt-lmpc"; }
   void Reset(const Scenario& scenario, uint64_t seed) override;
@@ -103,8 +108,9 @@ class RrtExpertPlanner final : public SubgoalPlanner {
 
  private:
   bool Replan(const Eigen::Vector2d& from, double extra_inflation);
-  // Updates known_ from what the window around `walker` shows; true when the set changed.
-  bool UpdateKnownMap(const WalkerState& walker);
+  // Updates known_ from what the window (extents `grid`) around `walker` shows; true when the
+  // set changed.
+  bool UpdateKnownMap(const WalkerState& walker, const OccupancyGridParams& grid);
   // True when the path from `position` on keeps `clearance` from every known obstacle.
   bool RestOfPathClear(const Eigen::Vector2d& position, double clearance) const;
   // Arc length of the projection of `point` onto the path, searched forward from the current
@@ -113,11 +119,11 @@ class RrtExpertPlanner final : public SubgoalPlanner {
   Eigen::Vector2d PointAt(double arc_length) const;
 
   RrtParams params_;
+  RrtView view_;
   PathPlanner planner_;
   Scenario scenario_;
   Scenario known_;              // scenario_ with only the obstacles the view knows
   std::vector<char> known_ids_;  // per obstacle of scenario_: known (view memory, local)
-  LocalMap window_;             // scratch for the visibility test
   uint64_t seed_ = 0;
   std::vector<Eigen::Vector2d> path_;
   std::vector<double> arc_;     // cumulative arc length at each path vertex

@@ -43,6 +43,9 @@ struct PlannerObservation {
   // (the uncertainty clearance under a reported localisation error, else 0), m. A path planner
   // plans with it too, so that it does not route through gaps the controller will not enter.
   double extra_clearance = 0.0;
+  // The extents of local_map's window (a planner that looks at the world through the same
+  // window, such as the expert's local view, uses them).
+  OccupancyGridParams grid;
 };
 
 // What it commands: a target for the MPC cost and the N turning rates, plus the same command

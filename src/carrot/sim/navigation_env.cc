@@ -232,7 +232,7 @@ double NavigationEnv::extra_clearance() const {
 
 PlannerObservation NavigationEnv::planner_observation() const {
   return PlannerObservation{&scenario_, perceived_, &local_map_, result_.steps,
-                            first_step_ ? SubgoalAction{} : previous_action_, progress_, extra_clearance()};
+                            first_step_ ? SubgoalAction{} : previous_action_, progress_, extra_clearance(), grid_};
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
