@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -58,13 +59,25 @@ Eigen::Vector2d ToPoint(const ob::State* state) {
 }  // namespace
 
 std::vector<std::string> RrtAlgorithmNames() { return {"rrt", "rrtstar", "rrtconnect"}; }
-std::vector<std::string> RrtViewNames() { return {"global", "memory", "local"}; }
+namespace {
+// Every view with its name, in the order the help and errors list them.
+constexpr std::pair<const char*, RrtView> kViews[] = {
+    {"global", RrtView::kGlobal}, {"memory", RrtView::kMemory}, {"local", RrtView::kLocal}};
+}  // namespace
+
+std::vector<std::string> RrtViewNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, view] : kViews) names.emplace_back(name);
+  return names;
+}
 
 StatusOr<RrtView> ParseRrtView(const std::string& name) {
-  if (name == "global") return RrtView::kGlobal;
-  if (name == "memory") return RrtView::kMemory;
-  if (name == "local") return RrtView::kLocal;
-  return Status::Error("unknown RRT view '" + name + "' (available: global, memory, local)");
+  std::string available;
+  for (const auto& [known, view] : kViews) {
+    if (name == known) return view;
+    available += (available.empty() ? "" : ", ") + std::string(known);
+  }
+  return Status::Error("unknown RRT view '" + name + "' (available: " + available + ")");
 }
 
 Status ValidateRrtParams(const RrtParams& params) {
