@@ -100,6 +100,37 @@ TEST(Cli, TrainTakesTheDiscountAndEntropyTarget) {
   EXPECT_NE(RunCarrot(run + " --gamma 1.5", true).exit_code, 0);
 }
 
+TEST(Cli, TrainTakesTheNetworkWidthsAndThePolicyKeepsThem) {
+  const auto out = std::filesystem::path(testing::TempDir()) / "train-widths";
+  std::filesystem::remove_all(out);
+  const std::string run = "train --algo sac --max-steps 3 --random-steps 4 --quiet --out " + out.string();
+  const std::string widths = " --channels 2,4,6 --features 16 --hidden 32,24,16";
+  ASSERT_EQ(RunCarrot(run + " --episodes 2" + widths, true).exit_code, 0);
+  std::ifstream file(out / "config.json");
+  const nlohmann::json network = nlohmann::json::parse(file)["sac"]["network"];
+  EXPECT_EQ(network["channels"], nlohmann::json({2, 4, 6}));
+  EXPECT_EQ(network["features"], 16);
+  EXPECT_EQ(network["hidden"], nlohmann::json({32, 24, 16}));
+  EXPECT_EQ(network["encoder_hidden"], 64);  // not an option: the default stays
+  // The policy file carries the widths: it walks without being told them.
+  const auto scenario = TempFile("widths.yaml", "name: w\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n");
+  const CommandResult walked = RunCarrot("run --planner policy --policy " + (out / "policy.pt").string() +
+                                             " --scenario " + scenario.string() + " --max-steps 3 --json",
+                                         false);
+  ASSERT_EQ(walked.exit_code, 0) << walked.output;
+  EXPECT_EQ(nlohmann::json::parse(walked.output)["episodes"].size(), 1u);
+  // Resuming with other widths is refused, naming the setting; bad widths are refused up front.
+  const CommandResult resumed = RunCarrot(run + " --episodes 2 --resume --channels 4,8,8 --features 16 --hidden 32,24,16", true);
+  EXPECT_NE(resumed.exit_code, 0);
+  EXPECT_NE(resumed.output.find("channels"), std::string::npos) << resumed.output;
+  const auto other = (std::filesystem::path(testing::TempDir()) / "train-widths-bad").string();
+  for (const char* bad : {" --channels 2,4", " --channels 0,4,4", " --features 0", " --hidden 32,32,32,32"}) {
+    const CommandResult refused = RunCarrot("train --algo sac --episodes 1 --quiet --out " + other + bad, true);
+    EXPECT_NE(refused.exit_code, 0) << bad;
+    EXPECT_FALSE(std::filesystem::exists(other)) << bad;
+  }
+}
+
 TEST(Cli, UnknownPlannerAndMissingSuiteFail) {
   EXPECT_NE(RunCarrot("run --planner teleport --suite train", true).exit_code, 0);
   EXPECT_NE(RunCarrot("run --planner lmpc --suite no/such/folder", true).exit_code, 0);

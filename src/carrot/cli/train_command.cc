@@ -1,5 +1,7 @@
 // `carrot train`: SAC with demonstration bootstrapping (SPEC 10, 12).
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "carrot/cli/commands.h"
 #include "carrot/cli/common.h"
@@ -82,6 +84,15 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   command->add_option("--max-policy-lag", o->max_policy_lag,
                       "--async: earned updates that may wait before the env blocks (default 4)")
       ->check(CLI::Range(0, 1000));
+  // Network widths (docs/training.md, "Networks (our sizes)"); the policy file records them.
+  auto channels = std::make_shared<std::vector<int>>();
+  auto hidden = std::make_shared<std::vector<int>>();
+  auto features = std::make_shared<int>(0);
+  command->add_option("--channels", *channels, "output channels of the grid encoder's three convolutions (default 4,8,8)")
+      ->expected(3)->delimiter(',')->check(CLI::Range(1, 64));
+  command->add_option("--features", *features, "width of the grid encoder's output (default 64)")->check(CLI::Range(1, 1024));
+  command->add_option("--hidden", *hidden, "widths of the three hidden layers of each head (default 128,128,64)")
+      ->expected(3)->delimiter(',')->check(CLI::Range(1, 1024));
   auto observation_version = std::make_shared<int>(2);
   command->add_option("--observation-version", *observation_version,
                       "networks' scalar inputs: 2 (default: 14 scalars) or 3 (adds the progress memory and the steps "
@@ -92,8 +103,13 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto max_alpha = std::make_shared<double>(0.1);
   command->add_option("--max-alpha", *max_alpha, "cql: upper bound of the learned temperature alpha (default 0.1, its start; 0: none)")
       ->check(CLI::NonNegativeNumber);
-  command->callback([o, random_steps, cql_weight, max_alpha, observation_version]() {
+  command->callback([o, random_steps, cql_weight, max_alpha, observation_version, channels, hidden, features]() {
     o->ppo.gamma = o->sac.gamma;  // one discount for every algorithm (SPEC 10)
+    for (learn::NetworkConfig* network : {&o->sac.network, &o->ppo.network}) {
+      if (!channels->empty()) std::copy(channels->begin(), channels->end(), network->channels.begin());
+      if (!hidden->empty()) std::copy(hidden->begin(), hidden->end(), network->hidden.begin());
+      if (*features > 0) network->features = *features;
+    }
     o->sac.network.scalar_inputs = o->ppo.network.scalar_inputs = ObservationScalarCount(*observation_version);
     o->random_steps = *random_steps >= 0 ? *random_steps : (o->algo == "sac" ? 2000 : 0);
     if (o->algo == "cql") {
