@@ -46,25 +46,8 @@ export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan-fuzz.supp:print_s
 # Reports name files and lines (llvm-14's symbolizer, not on PATH without Debian's llvm package).
 if [[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]]; then export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer; fi
 
-# Each artifact is run again alone. One that then passes came from the machine's load, not the
-# input (a child stalled past -timeout); it is kept apart and not counted. A crash whose first
-# frame past the sanitizers, libFuzzer, libc and the C++ library lies in libhdf5 or LibTorch is
-# that library's own (corrupt metadata it parses): carrot cannot fix it, docs/fuzzing.md lists
-# what was seen. An uncaught exception is always carrot's (it should have become a status).
-classify() {  # harness artifact [limit flags...] -> carrot | third-party | unreproduced
-  local report
-  if report=$(timeout 300 "$1" "${@:3}" "$2" 2>&1); then
-    echo unreproduced
-  elif grep -q "terminate called" <<<"$report"; then
-    echo carrot
-  elif grep -E '^ +#[0-9]+ ' <<<"$report" \
-    | grep -vE ' in (__sanitizer|__interceptor|__asan|__ubsan|fuzzer::|malloc|calloc|realloc|posix_memalign|operator new|std::|__gnu_cxx::)|libc\.so|/libc-|nptl/|stdlib/|signal/|sysdeps/' \
-    | head -1 | grep -qE 'lib(hdf5|torch|c10)[^ /]*\.so'; then
-    echo third-party
-  else
-    echo carrot
-  fi
-}
+# classify: each artifact run again alone and sorted (scripts/fuzz-classify.sh).
+source scripts/fuzz-classify.sh
 
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
@@ -96,7 +79,7 @@ for target in "${TARGETS[@]}"; do
   "$binary" "$scratch/$target" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -max_total_time="$BUDGET" "${limits[@]}" -use_value_profile=1 -detect_leaks="$LEAKS" \
     -artifact_prefix="$findings/" "${dict[@]}" >"$log" 2>&1 || true
-  last=$(grep -E '^#[0-9]+: ' "$log" | tail -1)
+  last=$(grep -E '^#[0-9]+: ' "$log" | tail -1 || true)
   executions=$(sed -E 's/^#([0-9]+):.*/\1/' <<<"$last")
   elapsed=$(sed -nE 's/.* time: ([0-9]+)s.*/\1/p' <<<"$last")
   rate=$((${executions:-0} / (${elapsed:-0} > 0 ? elapsed : 1)))

@@ -34,6 +34,10 @@ add_dependencies(cli_test carrot)
 carrot_test(body_test body/mujoco_walker_test.cc body/walker_config_test.cc)
 target_link_libraries(body_test PRIVATE ${LODEPNG_LIBRARY})
 
+# scripts/fuzz.sh's sorting of artifacts (carrot's, third-party, unreproduced), on fake reports.
+add_test(NAME Scripts.fuzz_classify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fuzz_classify_test.sh)
+set_tests_properties(Scripts.fuzz_classify PROPERTIES PASS_REGULAR_EXPRESSION "all cases passed")
+
 if(CARROT_BUILD_PYTHON)
   # The Python package with Debian's interpreter, run from outside the repository root
   # (docs/python.md). One ctest entry per unittest case class, so ctest -j spreads them.
