@@ -89,10 +89,11 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto hidden = std::make_shared<std::vector<int>>();
   auto features = std::make_shared<int>(0);
   command->add_option("--channels", *channels, "output channels of the grid encoder's three convolutions (default 4,8,8)")
-      ->expected(3)->delimiter(',')->check(CLI::Range(1, 64));
-  command->add_option("--features", *features, "width of the grid encoder's output (default 64)")->check(CLI::Range(1, 1024));
+      ->expected(3)->delimiter(',')->check(CLI::Range(1, learn::NetworkConfig::kMaxChannels));
+  command->add_option("--features", *features, "width of the grid encoder's output (default 64)")
+      ->check(CLI::Range(1, learn::NetworkConfig::kMaxWidth));
   command->add_option("--hidden", *hidden, "widths of the three hidden layers of each head (default 128,128,64)")
-      ->expected(3)->delimiter(',')->check(CLI::Range(1, 1024));
+      ->expected(3)->delimiter(',')->check(CLI::Range(1, learn::NetworkConfig::kMaxWidth));
   auto observation_version = std::make_shared<int>(2);
   command->add_option("--observation-version", *observation_version,
                       "networks' scalar inputs: 2 (default: 14 scalars) or 3 (adds the progress memory and the steps "

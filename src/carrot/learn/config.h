@@ -7,6 +7,11 @@ namespace carrot::learn {
 
 // Network widths (SPEC 10 gives the layer structure, the widths are ours; see networks.h).
 struct NetworkConfig {
+  // The largest widths carrot trains (carrot train --channels, --features, --hidden) and loads
+  // from a policy file (larger ones are refused as corrupt): well above every trained network
+  // (channels 4-16, widths 64-128), well below what would exhaust memory building the actor.
+  static constexpr int kMaxChannels = 64;
+  static constexpr int kMaxWidth = 1024;
   std::array<int, 3> channels = {4, 8, 8};    // conv output channels
   int first_stride = 2;                       // stride of the first conv
   int encoder_hidden = 64;                    // first FC of the encoder (then `features`)

@@ -21,10 +21,9 @@ Policy::~Policy() = default;
 
 namespace {
 
-// Network sizes a policy file may ask for: well above every trained network (channels 4-8,
-// widths 64-128), well below what would exhaust memory when the actor is built from them.
-constexpr int kMaxChannels = 64;
-constexpr int kMaxWidth = 1024;
+// Network sizes a policy file may ask for: NetworkConfig::kMaxChannels and kMaxWidth.
+constexpr int kMaxChannels = NetworkConfig::kMaxChannels;
+constexpr int kMaxWidth = NetworkConfig::kMaxWidth;
 constexpr int kMaxStride = 8;       // the 64-cell grid still leaves one cell after three poolings
 constexpr double kMaxLogStd = 20.0;  // |log_std| bound; exp(20) is already no policy's spread
 // |weight| bound: trained weights are far below; with it, every layer's output stays finite.
