@@ -29,12 +29,16 @@ report() {
   echo "SUMMARY: AddressSanitizer: SEGV"
 }
 
-harness() {  # name exit-status [frames...] -> a script that prints that report and exits so
+fake() {  # name body -> $work/name, a shell script running body
+  printf '#!/bin/sh\n%s\n' "$2" >"$work/$1"
+  chmod +x "$work/$1"
+}
+
+harness() {  # name exit-status [frames...] -> a fake harness printing that report, exiting with that status
   local name=$1 status=$2
   shift 2
   report "$@" >"$work/$name.report"
-  printf '#!/bin/sh\ncat %q >&2\nexit %s\n' "$work/$name.report" "$status" >"$work/$name"
-  chmod +x "$work/$name"
+  fake "$name" "cat '$work/$name.report' >&2; exit $status"
 }
 
 expect() {  # label wanted harness [times]
@@ -59,15 +63,11 @@ expect "libhdf5's crash past malloc" third-party "$work/hdf5"
 harness carrot 1 "in std::vector<float>::at(unsigned long) (/x/fuzz_checkpoint+0x4)" \
   "in carrot::learn::LoadCheckpoint(std::string const&) /src/carrot/learn/checkpoint.cc:40:3"
 expect "carrot's frame before LibTorch's" carrot "$work/carrot"
-printf '#!/bin/sh\necho "terminate called after throwing an instance of c10::Error" >&2\ncat %q >&2\nexit 1\n' \
-  "$work/torch.report" >"$work/uncaught"
-chmod +x "$work/uncaught"
+fake uncaught "echo 'terminate called after throwing an instance of c10::Error' >&2; cat '$work/torch.report' >&2; exit 1"
 expect "an uncaught exception through LibTorch" carrot "$work/uncaught"
-printf '#!/bin/sh\necho "==1== ERROR: libFuzzer: timeout after 25 seconds" >&2\nexit 1\n' >"$work/noframes"
-chmod +x "$work/noframes"
+fake noframes "echo '==1== ERROR: libFuzzer: timeout after 25 seconds' >&2; exit 1"
 expect "a report without frames" carrot "$work/noframes"
-printf '#!/bin/sh\nexit 0\n' >"$work/passes"
-chmod +x "$work/passes"
+fake passes "exit 0"
 expect "an input that passes when run again" unreproduced "$work/passes"
 
 if ((failures > 0)); then
