@@ -24,6 +24,7 @@ PACKAGES=(
   python3-markdown         # tables of report.html
   pybind11-dev python3-dev python3-numpy  # the Python module (docs/python.md)
   python3-yaml             # scenario dicts from Python
+  python3-h5py             # reading demonstration files (examples/demo_coverage.py, docs/dataset.md)
   python3-torch python3-onnx  # carrot export (TorchScript check, ONNX exporter and checker)
   zlib1g-dev               # compressed episode data in carrot view's pages
   nodejs chromium          # the viewer: bundled with npm + esbuild, tested in headless Chromium

@@ -323,6 +323,15 @@ TEST(Cli, CollectWritesTheDatasetAndReportsItsStatistics) {
   EXPECT_GE(json["expert_success_rate"].get<double>(), 0.0);
   EXPECT_GT(json["bytes"].get<long>(), 0);
   EXPECT_TRUE(std::filesystem::exists(out));
+  EXPECT_EQ(json["greedy_transitions"], 0);
+
+  const CommandResult greedy =
+      RunCarrot("collect --transitions 200 --greedy-chance 0.2 --quiet --json --out " + out.string(), false);
+  ASSERT_EQ(greedy.exit_code, 0) << greedy.output;
+  EXPECT_GT(nlohmann::json::parse(greedy.output)["greedy_transitions"].get<int>(), 0);
+  const CommandResult bad = RunCarrot("collect --greedy-chance 1.5 --out " + out.string(), true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--greedy-chance"), std::string::npos) << bad.output;
 
   const CommandResult help = RunCarrot("collect --help", false);
   EXPECT_NE(help.output.find("/next_observations/grid"), std::string::npos);

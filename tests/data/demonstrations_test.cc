@@ -10,6 +10,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "carrot/core/angles.h"
 #include "carrot/core/data_path.h"
 #include "carrot/data/collect.h"
 #include "carrot/world/generator.h"
@@ -279,8 +280,7 @@ TEST(Demonstrations, InconsistentDatasetIsNotWritten) {
 }
 
 TEST(Demonstrations, CollectionIsReproducible) {
-  std::vector<Scenario> suite = EmbeddedSuite("train").value();
-  suite = {suite[40]};
+  const std::vector<Scenario> suite = {EmbeddedSuite("train").value()[40]};
   CollectOptions options;
   options.transitions = 60;
   CollectStats a_stats, b_stats;
@@ -291,10 +291,71 @@ TEST(Demonstrations, CollectionIsReproducible) {
   EXPECT_EQ(a.grids, b.grids);
 }
 
+// Perturbed demonstrations: every recorded action is the expert's own plus noise (so they differ
+// from a clean collection's first action on), within the bounds, reproducible, and each row is a
+// real transition: the next row starts where this one ended.
+TEST(Demonstrations, ActionNoisePerturbsTheWalkedAndRecordedActions) {
+  const std::vector<Scenario> suite = {EmbeddedSuite("train").value()[40]};
+  CollectOptions options;
+  options.transitions = 60;
+  CollectStats stats;
+  const DemoDataset clean = CollectDemonstrations(suite, options, &stats).value();
+  EXPECT_EQ(clean.attributes.at("action_noise"), "0");
+  options.action_noise = 0.3;
+  const DemoDataset noisy = CollectDemonstrations(suite, options, &stats).value();
+  const DemoDataset again = CollectDemonstrations(suite, options, &stats).value();
+  EXPECT_EQ(noisy.actions, again.actions);
+  EXPECT_EQ(noisy.scalars, again.scalars);
+  EXPECT_EQ(noisy.attributes.at("action_noise"), "0.3");
+  ASSERT_EQ(noisy.size(), 60);
+  EXPECT_NE(noisy.actions[0], clean.actions[0]);  // the first state is the same, its action is not
+  EXPECT_EQ(noisy.scalars[kPositionX], clean.scalars[kPositionX]);
+  int clipped = 0;
+  for (int i = 0; i < noisy.size(); ++i) {
+    const float d = noisy.actions[2 * i], phi = noisy.actions[2 * i + 1];
+    EXPECT_GE(d, 0.0f);
+    EXPECT_LE(d, 3.0f);
+    EXPECT_LE(std::abs(phi), static_cast<float>(kPi / 4) + 1e-6f);
+    clipped += d == 3.0f;
+    if (i + 1 < noisy.size() && noisy.episode[i + 1] == noisy.episode[i]) {
+      for (int k = 0; k < kScalarCount; ++k)
+        EXPECT_EQ(noisy.next_scalars[i * kScalarCount + k], noisy.scalars[(i + 1) * kScalarCount + k]) << i;
+    }
+  }
+  EXPECT_GT(clipped, 0);  // the expert commands the 3 m bound in the open, so noise above it clips
+  options.action_noise = -0.1;
+  EXPECT_FALSE(CollectDemonstrations(suite, options, &stats).ok());
+}
+
+// A goal-direct segment walks and records the action that points straight at the goal: with
+// chance 1 every step is in one, so every row's action is ActionTowards(goal) from its state.
+TEST(Demonstrations, GreedySegmentsRecordTheGoalDirectAction) {
+  const std::vector<Scenario> suite = {EmbeddedSuite("train").value()[40]};
+  CollectOptions options;
+  options.transitions = 40;
+  options.greedy_chance = 1.0;
+  options.greedy_steps = 7;
+  CollectStats stats;
+  const DemoDataset d = CollectDemonstrations(suite, options, &stats).value();
+  EXPECT_EQ(stats.greedy_transitions, 40);
+  EXPECT_EQ(d.attributes.at("greedy_chance"), "1");
+  EXPECT_EQ(d.attributes.at("greedy_steps"), "7");
+  for (int i = 0; i < d.size(); ++i) {
+    const float* s = d.scalars.data() + static_cast<std::size_t>(i) * kScalarCount;
+    WalkerState walker;
+    walker.com.position = Eigen::Vector2d(s[kPositionX], s[kPositionY]);
+    walker.heading = s[kHeading];
+    const SubgoalAction towards = ActionTowards(Eigen::Vector2d(s[kGoalX], s[kGoalY]), walker, SubgoalParams{});
+    EXPECT_NEAR(d.actions[2 * i], towards.distance, 1e-4) << i;
+    EXPECT_NEAR(d.actions[2 * i + 1], towards.direction, 1e-4) << i;
+  }
+  options.greedy_steps = 0;
+  EXPECT_FALSE(CollectDemonstrations(suite, options, &stats).ok());
+}
+
 // The reward variant changes the rewards only, and the file says which one it holds.
 TEST(Demonstrations, TheRewardVariantIsRecorded) {
-  std::vector<Scenario> suite = EmbeddedSuite("train").value();
-  suite = {suite[40]};
+  const std::vector<Scenario> suite = {EmbeddedSuite("train").value()[40]};
   CollectOptions options;
   options.transitions = 60;
   CollectStats stats;

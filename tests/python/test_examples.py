@@ -85,5 +85,49 @@ class CompareRuns(unittest.TestCase):
             self.assertIn("episode ('z', 0) is not in", result.stderr)
 
 
+def write_demos(path, d_o, stalls, episodes, attributes=None):
+    """A file with the demonstration layout's scalars and episode index (other columns 0)."""
+    import h5py
+    import numpy as np
+    names = "p_x,p_y,v_x,v_y,theta,i_l,d_g,dtheta_g,d_o,G_x,G_y,omega,d_c_prev,phi_c_prev,stall_steps,d_g_retreat,steps"
+    scalars = np.zeros((len(d_o), 17), dtype=np.float32)
+    scalars[:, 8] = d_o
+    scalars[:, 14] = stalls
+    with h5py.File(path, "w") as f:
+        f.attrs["scalar_names"] = np.bytes_(names)
+        for key, value in (attributes or {}).items():
+            f.attrs[key] = np.bytes_(value)
+        f["observations/scalars"] = scalars
+        f["infos/episode"] = np.array(episodes, dtype=np.int32)
+
+
+class DemoCoverage(unittest.TestCase):
+    def test_counts_stands_and_their_recoveries(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "demos.h5")
+            # Episode 0: a stand at 0.30 m (stall 6) that recovers (stall back to 0), then one at
+            # 0.31 m (stall 9) that does not. Episode 1: a stall far from obstacles, a near state
+            # that is not stalled, and a stand whose only later stall-0 row is in episode 2.
+            write_demos(path, d_o=[1.0, 0.30, 0.9, 0.31, 2.0, 0.34, 0.30, 0.5],
+                        stalls=[0, 6, 0, 9, 7, 0, 5, 0], episodes=[0, 0, 0, 0, 1, 1, 1, 2],
+                        attributes={"greedy_chance": "0.02"})
+            result = run_example("demo_coverage.py", path)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn(f"| {path} | greedy_chance 0.02 | 8 | 0.300 | 3 / 4 / 4 | 4 | 3 | 1 |", result.stdout)
+
+    def test_a_file_without_the_version_3_columns_is_refused(self):
+        import h5py
+        import numpy as np
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "old.h5")
+            with h5py.File(path, "w") as f:
+                f.attrs["scalar_names"] = np.bytes_("p_x,d_o")
+                f["observations/scalars"] = np.zeros((2, 2), dtype=np.float32)
+                f["infos/episode"] = np.zeros(2, dtype=np.int32)
+            result = run_example("demo_coverage.py", path)
+            self.assertNotEqual(result.returncode, 0)
+            self.assertIn("field scalar_names has no stall_steps", result.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -27,8 +27,8 @@ File layout (HDF5, D4RL-style names; N transitions):
   /timeouts                   uint8   [N]        time-out at T_max, or the cut at the last transition
   /infos/episode, /infos/step, /infos/scenario   int32 [N]
 Root attributes: format, format_version, carrot_version, created_utc, suite, seed, planner, reward and
-rrt_* settings, episodes, expert_success_rate, terminal_share, scalar_names, scenario_names,
-complete (= 1, written last). The file is written to a temporary name and renamed when done.
+rrt_* settings, action_noise, greedy_chance, greedy_steps, episodes, expert_success_rate, terminal_share,
+scalar_names, scenario_names, complete (= 1, written last). The file is written to a temporary name and renamed when done.
 See docs/dataset.md for an h5py example.)";
 
 }  // namespace
@@ -51,6 +51,16 @@ void AddCollectCommand(CLI::App& app) {
   command->add_option("--seed", o->collect.seed, "base seed: episode e uses MixSeed(seed, e)");
   command->add_option("--max-steps", o->collect.episode.max_steps, "time-out in walking steps (default 150)")
       ->check(CLI::Range(1, 100000));
+  command->add_option("--action-noise", o->collect.action_noise,
+                      "perturbed demonstrations: std of a Gaussian noise on each expert action, as a share of "
+                      "its half range (1.5 m, pi/4 rad); the noisy action is walked and recorded (default 0)")
+      ->check(CLI::Range(0.0, 10.0));
+  command->add_option("--greedy-chance", o->collect.greedy_chance,
+                      "perturbed demonstrations: chance per step that a goal-direct segment begins, in which "
+                      "the walked and recorded action points straight at the goal (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--greedy-steps", o->collect.greedy_steps, "steps of each goal-direct segment (default 20)")
+      ->check(CLI::Range(1, 1000));
   command->add_flag("--json", o->json, "print the collection statistics as JSON on stdout");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   AddRrtOptions(*command, &o->collect.rrt);
@@ -81,6 +91,7 @@ void AddCollectCommand(CLI::App& app) {
     json["collisions"] = stats.collisions;
     json["falls"] = stats.falls;
     json["timeouts"] = stats.timeouts;
+    json["greedy_transitions"] = stats.greedy_transitions;
     json["terminal_share"] = static_cast<double>(stats.terminal_transitions) / dataset->size();
     json["seconds"] = stats.seconds;
     json["bytes"] = error ? 0 : bytes;

@@ -25,12 +25,40 @@ std::string UtcNow() {
   return text;
 }
 
+// The stream of an episode's action noise, apart from the expert's planner streams.
+constexpr uint64_t kNoiseStream = 0x6e6f697365ULL;
+
+// The action walked and recorded instead of the expert's `command` (CollectOptions' perturbations);
+// `command` itself when neither is on (no draw). `greedy_left` counts down a goal-direct segment.
+SubgoalCommand Perturbed(const SubgoalCommand& command, const PlannerObservation& observation,
+                         const SubgoalParams& subgoal, const CollectOptions& options, DeterministicRng& rng,
+                         int* greedy_left, bool* greedy) {
+  if (options.greedy_chance > 0.0 && *greedy_left == 0 && rng.Uniform(0.0, 1.0) < options.greedy_chance)
+    *greedy_left = options.greedy_steps;
+  *greedy = *greedy_left > 0;
+  if (*greedy) {
+    --*greedy_left;
+    const SubgoalAction towards = ActionTowards(observation.scenario->goal, observation.walker, subgoal);
+    return CommandFromAction(towards, observation.walker, subgoal);
+  }
+  if (options.action_noise <= 0.0) return command;
+  SubgoalAction action = command.action;
+  action.distance += rng.Normal(0.0, options.action_noise * 0.5 * subgoal.max_distance);
+  action.direction += rng.Normal(0.0, options.action_noise * subgoal.max_direction);
+  return CommandFromAction(action, observation.walker, subgoal);  // clips to the bounds
+}
+
 }  // namespace
 
 StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, const CollectOptions& options,
                                             CollectStats* stats, const CollectProgress& progress) {
   if (suite.empty()) return Status::Error("collect: the suite has no scenarios");
   if (options.transitions < 1) return Status::Error("collect: --transitions must be at least 1");
+  if (!(options.action_noise >= 0.0 && options.action_noise <= 10.0))
+    return Status::Error("collect: --action-noise must be in [0, 10] (a share of each action's half range)");
+  if (!(options.greedy_chance >= 0.0 && options.greedy_chance <= 1.0))
+    return Status::Error("collect: --greedy-chance must be in [0, 1]");
+  if (options.greedy_steps < 1) return Status::Error("collect: --greedy-steps must be at least 1");
   SubgoalParams subgoal;
   subgoal.horizon = options.lmpc.horizon;
   subgoal.step_duration = options.lip.step_duration;
@@ -56,10 +84,16 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
     const uint64_t seed = MixSeed(options.seed, static_cast<uint64_t>(episode));
     before = env.Reset(suite[index], seed);
     expert.Reset(env.scenario(), seed);
+    DeterministicRng noise(MixSeed(seed, kNoiseStream));
+    int greedy_left = 0;
     ++stats->episodes;
     int step = 0;
     while (!env.done() && dataset.size() < options.transitions) {
-      const SubgoalCommand command = expert.Plan(env.planner_observation());
+      const PlannerObservation& observation = env.planner_observation();
+      bool greedy = false;
+      const SubgoalCommand command =
+          Perturbed(expert.Plan(observation), observation, subgoal, options, noise, &greedy_left, &greedy);
+      stats->greedy_transitions += greedy;
       const StepResult& result = env.Step(command);
       const bool cut = !env.done() && dataset.size() + 1 == options.transitions;
       dataset.Add(before, command.action, result.reward.total, env.observation(), result.terminated,
@@ -93,6 +127,9 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   a["rrt_inflation_m"] = Number(rrt.robot_radius + rrt.inflation_margin);
   a["rrt_lookahead_m"] = Number(rrt.lookahead);
   a["rrt_view"] = rrt.view;
+  a["action_noise"] = Number(options.action_noise);
+  a["greedy_chance"] = Number(options.greedy_chance);
+  a["greedy_steps"] = std::to_string(options.greedy_steps);
   a["walker"] = "lip";
   a["mpc_rate_hz"] = Number(options.episode.mpc_rate_hz);
   a["max_steps"] = std::to_string(options.episode.max_steps);

@@ -20,6 +20,17 @@ struct CollectOptions {
   LipParams lip;              // the LIP walker's model (no disturbances)
   EpisodeParams episode;
   RewardParams reward;
+  // Perturbed demonstrations (docs/dataset.md, "Perturbed demonstrations"). Every perturbed action
+  // is walked and recorded, so each row stays a real transition, and the expert plans from
+  // wherever the perturbation took the robot. Both draw from a stream seeded by the episode seed.
+  // action_noise: the std of a Gaussian noise added to each expert action (DART-style), as a share
+  // of each action's half range (d_c: 1.5 m, phi_c: pi/4 rad), clipped to the bounds.
+  double action_noise = 0.0;
+  // greedy_chance: at each step outside a segment, the chance that a goal-direct segment begins:
+  // for greedy_steps steps the action points straight at the goal (the goal-direct LMPC's
+  // subgoal), which ends pressed against any obstacle in the way; the expert then takes over.
+  double greedy_chance = 0.0;
+  int greedy_steps = 20;
 };
 
 struct CollectStats {
@@ -31,6 +42,7 @@ struct CollectStats {
   int timeouts = 0;
   int terminal_transitions = 0;
   int timeout_transitions = 0;  // time-outs plus the cut
+  int greedy_transitions = 0;   // walked in a goal-direct segment (CollectOptions::greedy_chance)
   double seconds = 0.0;
   double success_rate() const { return complete_episodes ? static_cast<double>(successes) / complete_episodes : 0.0; }
 };

@@ -21,9 +21,6 @@ Policy::~Policy() = default;
 
 namespace {
 
-// Network sizes a policy file may ask for: NetworkConfig::kMaxChannels and kMaxWidth.
-constexpr int kMaxChannels = NetworkConfig::kMaxChannels;
-constexpr int kMaxWidth = NetworkConfig::kMaxWidth;
 constexpr int kMaxStride = 8;       // the 64-cell grid still leaves one cell after three poolings
 constexpr double kMaxLogStd = 20.0;  // |log_std| bound; exp(20) is already no policy's spread
 // |weight| bound: trained weights are far below; with it, every layer's output stays finite.
@@ -49,15 +46,15 @@ double LogStd(const nlohmann::json& json, const std::string& key) {
   return value.get<double>();
 }
 
-// The file's network description, refusing sizes outside the bounds above.
+// The file's network description, refusing sizes outside the bounds above and NetworkConfig's.
 NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
   if (!json.is_object()) throw std::runtime_error("network description is not a JSON object");
   NetworkConfig c;
-  c.channels = ThreeIn(json, "channels", 1, kMaxChannels);
+  c.channels = ThreeIn(json, "channels", 1, NetworkConfig::kMaxChannels);
   c.first_stride = IntIn(json.at("first_stride"), "first_stride", 1, kMaxStride);
-  c.encoder_hidden = IntIn(json.at("encoder_hidden"), "encoder_hidden", 1, kMaxWidth);
-  c.features = IntIn(json.at("features"), "features", 1, kMaxWidth);
-  c.hidden = ThreeIn(json, "hidden", 1, kMaxWidth);
+  c.encoder_hidden = IntIn(json.at("encoder_hidden"), "encoder_hidden", 1, NetworkConfig::kMaxWidth);
+  c.features = IntIn(json.at("features"), "features", 1, NetworkConfig::kMaxWidth);
+  c.hidden = ThreeIn(json, "hidden", 1, NetworkConfig::kMaxWidth);
   c.log_std_min = LogStd(json, "log_std_min");
   c.log_std_max = LogStd(json, "log_std_max");
   if (!(c.log_std_min < c.log_std_max)) throw std::runtime_error("network 'log_std_min' must be below 'log_std_max'");
