@@ -129,5 +129,37 @@ class DemoCoverage(unittest.TestCase):
             self.assertIn("field scalar_names has no stall_steps", result.stderr)
 
 
+def trace(scenario, outcome, coms, last_d_o):
+    return {"scenario": scenario, "outcome": outcome,
+            "steps_detail": [{"com": com, "d_o": 4.5} for com in coms[:-1]] + [{"com": coms[-1], "d_o": last_d_o}]}
+
+
+class Stands(unittest.TestCase):
+    def test_counts_the_failures_that_end_standing(self):
+        with tempfile.TemporaryDirectory() as folder:
+            traces = os.path.join(folder, "traces", "cql", "unseen")
+            # Standing: 60 steps, the last 50 within 0.04 m of the end, at 0.30 m from an obstacle.
+            stand = [[0.1 * k, 0.0] for k in range(10)] + [[1.0, 0.04 if k == 0 else 0.0] for k in range(50)]
+            write_json(os.path.join(traces, "unseen-01-trial0.json"), trace("unseen-01", "timeout", stand, 0.30))
+            # Moving: 0.5 m over the window.
+            moving = [[0.01 * k, 0.0] for k in range(60)]
+            write_json(os.path.join(traces, "unseen-02-trial0.json"), trace("unseen-02", "timeout", moving, 0.30))
+            # Still but far from any obstacle; a success; another trial.
+            write_json(os.path.join(traces, "unseen-03-trial0.json"), trace("unseen-03", "timeout", [[2.0, 2.0]] * 60, 1.5))
+            write_json(os.path.join(traces, "unseen-04-trial0.json"), trace("unseen-04", "success", [[0.0, 0.0]] * 5, 0.30))
+            write_json(os.path.join(traces, "unseen-01-trial1.json"), trace("unseen-01", "timeout", stand, 0.30))
+            result = run_example("stands.py", folder, "--methods", "cql", "--suites", "unseen")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("| cql | unseen | 3 | 1 | unseen-01 (timeout, 60, 0.040, 0.300), unseen-02 (timeout, 60, "
+                          "0.490, 0.300), unseen-03 (timeout, 60, 0.000, 1.500) |", result.stdout)
+
+    def test_an_unknown_method_is_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            os.makedirs(os.path.join(folder, "traces", "cql"))
+            result = run_example("stands.py", folder, "--methods", "sac")
+            self.assertNotEqual(result.returncode, 0)
+            self.assertIn("no traces of method sac", result.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
