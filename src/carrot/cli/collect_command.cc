@@ -28,7 +28,8 @@ File layout (HDF5, D4RL-style names; N transitions):
   /infos/episode, /infos/step, /infos/scenario   int32 [N]
 Root attributes: format, format_version, carrot_version, created_utc, suite, seed, planner, reward and
 rrt_* settings, action_noise, greedy_chance, greedy_steps, episodes, expert_success_rate, terminal_share,
-scalar_names, scenario_names, complete (= 1, written last). The file is written to a temporary name and renamed when done.
+scalar_names, scenario_names, complete (= 1, written last). The file is written to a temporary name
+and renamed when done.
 See docs/dataset.md for an h5py example.)";
 
 }  // namespace

@@ -25,26 +25,34 @@ std::string UtcNow() {
   return text;
 }
 
-// The stream of an episode's action noise, apart from the expert's planner streams.
+// The stream of an episode's perturbations (EpisodePerturbation).
 constexpr uint64_t kNoiseStream = 0x6e6f697365ULL;
 
+// One episode's perturbation state (CollectOptions): its noise stream, apart from the expert's
+// planner streams, and the steps left in the goal-direct segment in progress.
+struct EpisodePerturbation {
+  explicit EpisodePerturbation(uint64_t episode_seed) : rng(MixSeed(episode_seed, kNoiseStream)) {}
+  DeterministicRng rng;
+  int greedy_left = 0;
+};
+
 // The action walked and recorded instead of the expert's `command` (CollectOptions' perturbations);
-// `command` itself when neither is on (no draw). `greedy_left` counts down a goal-direct segment.
+// `command` itself when neither is on (no draw). Counts goal-direct steps in stats.
 SubgoalCommand Perturbed(const SubgoalCommand& command, const PlannerObservation& observation,
-                         const SubgoalParams& subgoal, const CollectOptions& options, DeterministicRng& rng,
-                         int* greedy_left, bool* greedy) {
-  if (options.greedy_chance > 0.0 && *greedy_left == 0 && rng.Uniform(0.0, 1.0) < options.greedy_chance)
-    *greedy_left = options.greedy_steps;
-  *greedy = *greedy_left > 0;
-  if (*greedy) {
-    --*greedy_left;
+                         const SubgoalParams& subgoal, const CollectOptions& options, EpisodePerturbation& state,
+                         CollectStats* stats) {
+  if (options.greedy_chance > 0.0 && state.greedy_left == 0 && state.rng.Uniform(0.0, 1.0) < options.greedy_chance)
+    state.greedy_left = options.greedy_steps;
+  if (state.greedy_left > 0) {
+    --state.greedy_left;
+    ++stats->greedy_transitions;
     const SubgoalAction towards = ActionTowards(observation.scenario->goal, observation.walker, subgoal);
     return CommandFromAction(towards, observation.walker, subgoal);
   }
   if (options.action_noise <= 0.0) return command;
   SubgoalAction action = command.action;
-  action.distance += rng.Normal(0.0, options.action_noise * 0.5 * subgoal.max_distance);
-  action.direction += rng.Normal(0.0, options.action_noise * subgoal.max_direction);
+  action.distance += state.rng.Normal(0.0, options.action_noise * 0.5 * subgoal.max_distance);
+  action.direction += state.rng.Normal(0.0, options.action_noise * subgoal.max_direction);
   return CommandFromAction(action, observation.walker, subgoal);  // clips to the bounds
 }
 
@@ -84,16 +92,13 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
     const uint64_t seed = MixSeed(options.seed, static_cast<uint64_t>(episode));
     before = env.Reset(suite[index], seed);
     expert.Reset(env.scenario(), seed);
-    DeterministicRng noise(MixSeed(seed, kNoiseStream));
-    int greedy_left = 0;
+    EpisodePerturbation perturbation(seed);
     ++stats->episodes;
     int step = 0;
     while (!env.done() && dataset.size() < options.transitions) {
       const PlannerObservation& observation = env.planner_observation();
-      bool greedy = false;
       const SubgoalCommand command =
-          Perturbed(expert.Plan(observation), observation, subgoal, options, noise, &greedy_left, &greedy);
-      stats->greedy_transitions += greedy;
+          Perturbed(expert.Plan(observation), observation, subgoal, options, perturbation, stats);
       const StepResult& result = env.Step(command);
       const bool cut = !env.done() && dataset.size() + 1 == options.transitions;
       dataset.Add(before, command.action, result.reward.total, env.observation(), result.terminated,
