@@ -96,7 +96,7 @@ class VectorEnv {
   DeterministicRng rng_;
 };
 
-// Observation as NumPy: {"grid": uint8 (64, 64), "scalars": float64 (17,)}, raw SI values.
+// Observation as NumPy: {"grid": uint8 (64, 64), "scalars": float64 (19,)}, raw SI values.
 py::dict ObservationDict(const Observation& observation);
 // The inverse (for Policy.act on observations that came from Python).
 Observation ObservationFrom(const py::dict& observation);

@@ -59,6 +59,11 @@ class PyPolicy {
   explicit PyPolicy(const std::string& name_or_path) : path_(PolicyPath(name_or_path)) {
     auto loaded = learn::Policy::Load(path_);
     if (!loaded.ok()) Raise(loaded.status());
+    if (loaded.value()->guided()) {
+      // Its action corrects a guide's, and the Python envs run no guide (docs/python.md).
+      Raise(Status::Error(path_ + ": a guided policy (observation version 4) walks only with its guide: use "
+                                  "`carrot run --planner policy --policy` or `carrot evaluate`"));
+    }
     policy_ = std::move(loaded.value());
   }
   py::array_t<double> Act(const py::dict& observation, bool deterministic) {

@@ -37,12 +37,12 @@ _SCALAR_BOUNDS = {
     "theta": (-math.pi, math.pi), "i_l": (-1.0, 1.0), "d_g": (0.0, math.inf),
     "dtheta_g": (-math.pi, math.pi), "d_o": (0.0, 4.5), "d_c_prev": (0.0, MAX_DISTANCE),
     "phi_c_prev": (-MAX_DIRECTION, MAX_DIRECTION), "stall_steps": (0.0, 50.0), "d_g_retreat": (-0.05, math.inf),
-    "steps": (0.0, math.inf),
+    "steps": (0.0, math.inf), "d_c_guide": (0.0, MAX_DISTANCE), "phi_c_guide": (-MAX_DIRECTION, MAX_DIRECTION),
 }
 
 
 def observation_space(batch=None):
-    """Dict(grid: uint8 {0,1} (64, 64), scalars: float64 (17,) raw SI values), optionally batched."""
+    """Dict(grid: uint8 {0,1} (64, 64), scalars: float64 (19,) raw SI values), optionally batched."""
     lead = () if batch is None else (batch,)
     low = np.array([_SCALAR_BOUNDS.get(n, (-math.inf, math.inf))[0] for n in SCALAR_NAMES])
     high = np.array([_SCALAR_BOUNDS.get(n, (-math.inf, math.inf))[1] for n in SCALAR_NAMES])
@@ -91,7 +91,7 @@ def generate_suite(kind, seed):
 
 
 def normalise_scalars(scalars):
-    """Raw scalars (..., 17) -> the networks' inputs (float32), as carrot's policies see them."""
+    """Raw scalars (..., 19) -> the networks' inputs (float32), as carrot's policies see them."""
     return _carrot.normalise_scalars(np.asarray(scalars, dtype=np.float64))
 
 

@@ -100,6 +100,32 @@ TEST(Cli, TrainTakesTheDiscountAndEntropyTarget) {
   EXPECT_NE(RunCarrot(run + " --gamma 1.5", true).exit_code, 0);
 }
 
+// Observation version 4: a guided SAC run trains, its policy walks with its guide in `carrot run`,
+// and the trainers without a guide refuse the version before making a run folder.
+TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
+  const auto out = std::filesystem::path(testing::TempDir()) / "train-guided";
+  std::filesystem::remove_all(out);
+  const std::string run = "train --algo sac --observation-version 4 --max-steps 3 --random-steps 4 --quiet --out ";
+  ASSERT_EQ(RunCarrot(run + out.string() + " --episodes 2", true).exit_code, 0);
+  std::ifstream file(out / "config.json");
+  EXPECT_EQ(nlohmann::json::parse(file)["sac"]["network"]["scalar_inputs"], 19);
+  const auto scenario = TempFile("guided.yaml", "name: g\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n");
+  const CommandResult walked = RunCarrot("run --planner policy --policy " + (out / "policy.pt").string() +
+                                             " --scenario " + scenario.string() + " --max-steps 3 --json",
+                                         false);
+  ASSERT_EQ(walked.exit_code, 0) << walked.output;
+  EXPECT_EQ(nlohmann::json::parse(walked.output)["episodes"].size(), 1u);
+  const auto other = std::filesystem::path(testing::TempDir()) / "train-guided-ppo";
+  const CommandResult refused =
+      RunCarrot("train --algo ppo --observation-version 4 --episodes 1 --quiet --out " + other.string(), true);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("--algo sac only"), std::string::npos) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(other));
+  EXPECT_NE(RunCarrot("train --algo sac --observation-version 5 --episodes 1 --quiet --out " + other.string(), true)
+                .exit_code,
+            0);
+}
+
 TEST(Cli, TrainTakesTheNetworkWidthsAndThePolicyKeepsThem) {
   const auto out = std::filesystem::path(testing::TempDir()) / "train-widths";
   std::filesystem::remove_all(out);

@@ -122,6 +122,29 @@ TEST(Demonstrations, VersionTwoFilesGainTheProgressMemory) {
   }
 }
 
+// A file of observation version 3 (17 scalars per row) reads with the version-4 guide columns 0
+// (no guide ran in its collection) and its own columns as stored.
+TEST(Demonstrations, VersionThreeFilesReadWithoutAGuide) {
+  // Written by `carrot collect --transitions 3 --seed 1` before observation version 4.
+  const fs::path file = FindDataPath("tests/data/format2-observation3-three-transitions.h5");
+  auto read = ReadDemonstrations(file);
+  ASSERT_TRUE(read.ok()) << read.status().message();
+  const DemoDataset& d = read.value();
+  ASSERT_EQ(d.size(), 3);
+  ASSERT_EQ(d.scalars.size(), 3u * kScalarCount);
+  ASSERT_EQ(d.next_scalars.size(), 3u * kScalarCount);
+  ExpectProgressMemoryOfEachEpisode(d);
+  for (int i = 0; i < 3; ++i) {
+    for (const auto* rows : {&d.scalars, &d.next_scalars}) {
+      const float* s = rows->data() + static_cast<std::size_t>(i) * kScalarCount;
+      EXPECT_EQ(s[kGuideDistance], 0.0f) << i;
+      EXPECT_EQ(s[kGuideDirection], 0.0f) << i;
+      EXPECT_GT(s[kGoalDistance], 6.0f) << i;  // the stored columns kept their place
+    }
+    EXPECT_EQ(d.scalars[static_cast<std::size_t>(i) * kScalarCount + kElapsedSteps], static_cast<float>(i));
+  }
+}
+
 TEST(Demonstrations, WriteThenReadIsIdentical) {
   const DemoDataset& d = SmallCollection();
   const fs::path path = TempPath("round-trip.h5");

@@ -17,6 +17,7 @@
 #include "carrot/learn/sac.h"
 #include "carrot/learn/squashed_gaussian.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/sim/episode.h"
 #include "carrot/sim/lip_walker.h"
 #include "carrot/train/trainer.h"
@@ -325,9 +326,10 @@ TEST(FastUpdate, EqualsTheReferenceUpdateWithSeparateEncoders) { ExpectFastUpdat
 TEST(FastUpdate, EqualsTheReferenceCqlUpdateWithSeparateEncoders) { ExpectFastUpdateEqualsReference(5.0); }
 
 // Observation version 1 networks (11 scalar inputs) read only the first 11 scalars; version 2
-// networks also read omega and the last command; version 3 networks also the progress memory.
+// networks also read omega and the last command; version 3 networks also the progress memory;
+// version 4 networks also the guide's action.
 TEST(PolicyFile, EachObservationVersionReadsOnlyItsScalars) {
-  for (int version : {1, 2, 3}) {
+  for (int version : {1, 2, 3, 4}) {
     learn::SacConfig config;
     config.network.scalar_inputs = ObservationScalarCount(version);
     auto made = learn::MakeSacLearner(config, 5);
@@ -359,14 +361,67 @@ TEST(PolicyFile, EachObservationVersionReadsOnlyItsScalars) {
     else EXPECT_EQ(version2, 0.0) << version;
     if (version >= 3) EXPECT_GT(version3, 1e-6) << version;
     else EXPECT_EQ(version3, 0.0) << version;
+    const double version4 = change([](auto& s) {
+      s[kGuideDistance] = 2.5;
+      s[kGuideDirection] = -0.5;
+    });
+    if (version >= 4) EXPECT_GT(version4, 1e-6) << version;
+    else EXPECT_EQ(version4, 0.0) << version;
+    EXPECT_EQ(policy.value()->guided(), version == 4);
   }
+}
+
+// A guided policy's planner (evaluation) walks what the guided env of its training walks: the guide's
+// action, corrected by the policy's action on the observation that carries it.
+TEST(PolicyFile, AGuidedPolicyPlannerCorrectsItsGuideAsTheTrainingEnvDoes) {
+  learn::SacConfig config;
+  config.network.scalar_inputs = ObservationScalarCount(4);
+  auto made = learn::MakeSacLearner(config, 6);
+  ASSERT_TRUE(made.ok());
+  const fs::path file = TempFolder("guided") / "policy.pt";
+  ASSERT_TRUE(learn::WritePolicyFile(file, *made.value(), "{}").ok());
+  auto planner = learn::MakePolicyPlanner(file.string(), false, SubgoalParams{});
+  ASSERT_TRUE(planner.ok()) << planner.status().message();
+  auto policy = learn::Policy::Load(file);
+  ASSERT_TRUE(policy.ok());
+  auto suite = LoadSuite("unseen");
+  ASSERT_TRUE(suite.ok());
+  const Scenario& scenario = suite.value()[2];
+  EpisodeParams episode;
+  episode.record_trace = true;
+  episode.max_steps = 25;
+
+  Lmpc lmpc;
+  LipWalker walker;
+  NavigationEnv env(lmpc, walker, episode);
+  const EpisodeResult evaluated = RunEpisode(env, *planner.value(), scenario, 11, 0);
+
+  Lmpc training_lmpc;
+  LipWalker training_walker;
+  NavigationEnv training(training_lmpc, training_walker, episode);
+  training.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(SubgoalParams{})));
+  training.Reset(scenario, 11);
+  int steps = 0;
+  double largest_correction = 0.0;
+  for (; !training.done(); ++steps) {
+    const SubgoalAction correction = policy.value()->Act(training.observation(), false);
+    const SubgoalAction walked = GuidedAction(training.guide_action(), correction, SubgoalParams{});
+    ASSERT_LT(steps, static_cast<int>(evaluated.trace.steps.size()));
+    EXPECT_NEAR(evaluated.trace.steps[steps].command.action.distance, walked.distance, 1e-9) << steps;
+    EXPECT_NEAR(evaluated.trace.steps[steps].command.action.direction, walked.direction, 1e-9) << steps;
+    largest_correction = std::max(largest_correction, std::abs(walked.direction - training.guide_action().direction));
+    training.Step(correction);
+  }
+  EXPECT_EQ(steps, evaluated.steps);
+  EXPECT_EQ(training.result().outcome, evaluated.outcome);
+  EXPECT_GT(largest_correction, 1e-4);  // an untrained actor's correction is not exactly zero
 }
 
 // Every encoder layout trains a network of every observation version on the full-width batch:
 // each network reads only its version's scalars, so the last columns move nothing below it.
 TEST(FastUpdate, EveryLayoutTrainsEveryObservationVersion) {
   for (const char* encoder : {"separate", "critics", "shared"}) {
-    for (int version : {1, 2, 3}) {
+    for (int version : {1, 2, 3, 4}) {
       learn::SacConfig config;
       config.encoder = encoder;
       config.network.scalar_inputs = ObservationScalarCount(version);

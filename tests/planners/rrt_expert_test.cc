@@ -263,6 +263,16 @@ TEST(RrtExpert, TheLocalViewKnowsOnlyThePartOfAWallInItsWindow) {
   }
 }
 
+TEST(RrtExpert, TheGuideOfAGuidedPolicyIsTheExpertWithTheLocalView) {
+  SubgoalParams subgoal;
+  subgoal.max_distance = 2.5;
+  const RrtParams guide = GuideRrtParams(subgoal);
+  EXPECT_EQ(guide.view, "local");
+  EXPECT_EQ(guide.subgoal.max_distance, 2.5);
+  EXPECT_EQ(guide.iterations, RrtParams{}.iterations);
+  EXPECT_TRUE(ValidateRrtParams(guide).ok());
+}
+
 TEST(RrtExpert, AnUnknownViewIsRefusedWithTheNamesThereAre) {
   RrtParams params;
   params.view = "oracle";

@@ -6,6 +6,7 @@
 
 #include "carrot/core/angles.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/sim/env_batch.h"
 #include "carrot/sim/lip_walker.h"
 #include "carrot/world/generator.h"
@@ -377,7 +378,67 @@ TEST(NavigationEnv, ObservationRemembersProgressAndTheStepsWalked) {
   EXPECT_FLOAT_EQ(n[kStallSteps], static_cast<float>(env.observation().scalars[kStallSteps] / 25.0 - 1.0));
   EXPECT_EQ(ObservationVersion(kScalarCountV2), 2);
   EXPECT_EQ(ObservationScalarCount(3), 17);
+  EXPECT_EQ(ObservationScalarCount(4), 19);
+  EXPECT_EQ(ObservationVersion(19), 4);
+  EXPECT_EQ(ObservationScalarCount(5), 0);
   EXPECT_STREQ(ScalarNames()[kElapsedSteps], "steps");
+  // No guide: its scalars stay 0.
+  EXPECT_FALSE(env.guided());
+  EXPECT_EQ(env.observation().scalars[kGuideDistance], 0.0);
+  EXPECT_EQ(env.observation().scalars[kGuideDirection], 0.0);
+}
+
+// Observation version 4: each observation carries the action of the guide (the expert with view
+// local), planned on the env's own planner observation; a policy action is walked as a correction of
+// it (GuidedAction), and the next observation's last command is the corrected action.
+TEST(NavigationEnv, AGuidedEnvObservesItsGuideAndWalksCorrectionsOfIt) {
+  Lmpc lmpc;
+  LipWalker walker;
+  EpisodeParams episode;
+  episode.max_steps = 14;
+  NavigationEnv env(lmpc, walker, episode);
+  env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params())));
+  ASSERT_TRUE(env.guided());
+  RrtExpertPlanner replica(GuideRrtParams(env.subgoal_params()));  // the same guide, run beside the env
+  env.Reset(OneDisc(), 5);
+  replica.Reset(OneDisc(), 5);
+  const SubgoalAction corrections[] = {{1.5, 0.0}, {2.5, -0.2}, {0.0, 0.78}, {3.0, -0.78}};
+  bool turned = false;
+  for (int t = 0; !env.done(); ++t) {
+    const SubgoalAction guide = replica.Plan(env.planner_observation()).action;
+    const Observation& o = env.observation();
+    EXPECT_EQ(o.scalars[kGuideDistance], guide.distance) << t;
+    EXPECT_EQ(o.scalars[kGuideDirection], guide.direction) << t;
+    EXPECT_EQ(env.guide_action().distance, guide.distance) << t;
+    const auto n = NormalisedScalars(o);
+    EXPECT_FLOAT_EQ(n[kGuideDistance], static_cast<float>(guide.distance / 1.5 - 1.0)) << t;
+    EXPECT_FLOAT_EQ(n[kGuideDirection], static_cast<float>(guide.direction / (kPi / 4))) << t;
+    turned = turned || std::abs(guide.direction) > 0.05;
+    const SubgoalAction correction = corrections[t % 4];
+    const SubgoalAction walked = GuidedAction(guide, correction, env.subgoal_params());
+    env.Step(correction);
+    EXPECT_DOUBLE_EQ(env.observation().scalars[kPreviousDistance], walked.distance) << t;
+    EXPECT_DOUBLE_EQ(env.observation().scalars[kPreviousDirection], walked.direction) << t;
+  }
+  EXPECT_TRUE(turned);  // the guide walks round the disc: its action is not the goal-direct one
+}
+
+// The centre of the policy's range walks the guide's action; a correction adds to it, clipped to the bounds.
+TEST(NavigationEnv, GuidedActionAddsTheCorrectionWithinTheActionBounds) {
+  const SubgoalParams p;
+  const SubgoalAction guide{2.0, 0.3};
+  const SubgoalAction centre = GuidedAction(guide, {1.5, 0.0}, p);
+  EXPECT_DOUBLE_EQ(centre.distance, 2.0);
+  EXPECT_DOUBLE_EQ(centre.direction, 0.3);
+  const SubgoalAction moved = GuidedAction(guide, {1.0, -0.5}, p);
+  EXPECT_DOUBLE_EQ(moved.distance, 1.5);
+  EXPECT_DOUBLE_EQ(moved.direction, -0.2);
+  const SubgoalAction clipped = GuidedAction(guide, {3.0, 0.7}, p);
+  EXPECT_DOUBLE_EQ(clipped.distance, 3.0);
+  EXPECT_DOUBLE_EQ(clipped.direction, p.max_direction);
+  const SubgoalAction low = GuidedAction({0.5, -0.6}, {0.0, -0.7}, p);
+  EXPECT_DOUBLE_EQ(low.distance, 0.0);
+  EXPECT_DOUBLE_EQ(low.direction, -p.max_direction);
 }
 
 // The diagnostics an episode accumulates, recomputed by hand from its recorded trace.

@@ -15,12 +15,13 @@ namespace {
 constexpr const char* kLayout = R"(
 File layout (HDF5, D4RL-style names; N transitions):
   /observations/grid          uint8   [N,64,64]  occupancy grid, row 0 = 4.5 m ahead, col 0 = 3 m left
-  /observations/scalars       float32 [N,17]     p_x p_y v_x v_y theta i_l d_g dtheta_g d_o G_x G_y
+  /observations/scalars       float32 [N,19]     p_x p_y v_x v_y theta i_l d_g dtheta_g d_o G_x G_y
                                                  omega d_c_prev phi_c_prev stall_steps d_g_retreat steps
-                                                 (SI; observation version 3; files of version 2 with
-                                                 the first 14 still read)
+                                                 d_c_guide phi_c_guide (SI; observation version 4; no
+                                                 guide runs, so the last two are 0; files of version 3
+                                                 with the first 17 and of version 2 with 14 still read)
   /next_observations/grid     uint8   [N,64,64]
-  /next_observations/scalars  float32 [N,17]
+  /next_observations/scalars  float32 [N,19]
   /actions                    float32 [N,2]      d_c (m, [0,3]), phi_c (rad, [-pi/4,pi/4])
   /rewards                    float32 [N]
   /terminals                  uint8   [N]        success, collision or fall

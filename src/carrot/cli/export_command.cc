@@ -10,6 +10,7 @@
 #include "carrot/core/data_path.h"
 #include "carrot/learn/policy.h"
 #include "carrot/learn/policy_export.h"
+#include "carrot/sim/navigation_env.h"
 
 namespace carrot::cli {
 namespace {
@@ -17,17 +18,17 @@ namespace {
 namespace fs = std::filesystem;
 
 // python3-torch's exporter on the TorchScript module, then python3-onnx's checker; argv: the
-// TorchScript file, the ONNX file to write. Batch size stays dynamic.
+// TorchScript file, the ONNX file to write, the scalar count. Batch size stays dynamic.
 constexpr const char* kOnnxScript = R"(
 import sys
 import warnings
 import onnx
 import torch
 warnings.simplefilter("ignore")  # the exporter's notes on script modules are not the user's business
-source, target = sys.argv[1], sys.argv[2]
+source, target, scalar_count = sys.argv[1], sys.argv[2], int(sys.argv[3])
 module = torch.jit.load(source)
 grid = torch.zeros(1, 64, 64)
-scalars = torch.zeros(1, 17, dtype=torch.float64)
+scalars = torch.zeros(1, scalar_count, dtype=torch.float64)
 torch.onnx.export(module, (grid, scalars), target, input_names=["grid", "scalars"], output_names=["action"],
                   dynamic_axes={"grid": {0: "B"}, "scalars": {0: "B"}, "action": {0: "B"}}, opset_version=13)
 onnx.checker.check_model(onnx.load(target))
@@ -50,8 +51,8 @@ void AddExportCommand(CLI::App& app) {
   command->add_option("--out", o->out, "file to write; policy_contract.json goes into the same folder")->required();
   command->add_flag("--quiet", o->quiet, "no summary line on stderr");
   command->footer(
-      "The module maps raw observations to actions: forward(grid [B,64,64] of 0/1, scalars [B,17] raw SI) -> [B,2]\n"
-      "float64 (d_c m, phi_c rad), the deterministic action carrot takes. The contract lists the scalar order,\n"
+      "The module maps raw observations to actions: forward(grid [B,64,64] of 0/1, scalars [B,19] raw SI) -> [B,2]\n"
+      "float64 (d_c m, phi_c rad), the deterministic action carrot takes (a guided policy's: a correction of its guide's). The contract lists the scalar order,\n"
       "units and normalisation, the grid geometry, the action bounds and the policy's provenance.");
   command->callback([o]() {
     const fs::path policy = o->policy == learn::kDefaultPolicyPath ? FindDataPath(o->policy) : fs::path(o->policy);
@@ -65,7 +66,9 @@ void AddExportCommand(CLI::App& app) {
     if (o->format == "onnx") {
       const fs::path onnx = TemporarySibling(out);
       const ProcessResult exported =
-          RunProcess({PythonInterpreter(), "-c", kOnnxScript, script_module.string(), onnx.string()}, ProcessIo{});
+          RunProcess({PythonInterpreter(), "-c", kOnnxScript, script_module.string(), onnx.string(),
+                      std::to_string(kScalarCount)},
+                     ProcessIo{});
       fs::remove(script_module);
       if (!exported.ok()) {
         fs::remove(onnx);

@@ -96,9 +96,10 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
       ->expected(3)->delimiter(',')->check(CLI::Range(1, learn::NetworkConfig::kMaxWidth));
   auto observation_version = std::make_shared<int>(2);
   command->add_option("--observation-version", *observation_version,
-                      "networks' scalar inputs: 2 (default: 14 scalars) or 3 (adds the progress memory and the steps "
-                      "walked: 17; docs/mdp.md)")
-      ->check(CLI::IsMember({2, 3}));
+                      "networks' scalar inputs: 2 (default: 14 scalars), 3 (adds the progress memory and the steps "
+                      "walked: 17) or 4 (adds a guide's action, which the policy corrects; --algo sac only: 19; "
+                      "docs/mdp.md)")
+      ->check(CLI::IsMember({2, 3, 4}));
   AddRewardOption(*command, &o->reward.variant, "reward of the env; --demos must be collected with the same");
   command->add_flag("--quiet", o->quiet, "no progress lines");
   auto max_alpha = std::make_shared<double>(0.1);

@@ -105,7 +105,7 @@ bool LooksLikeHdf5(const std::filesystem::path& path) {
   return in.gcount() == 8 && std::equal(signature, signature + 8, "\x89HDF\r\n\x1a\n");
 }
 
-// Widens a version-2 dataset's scalar rows (14) to version 3 (17): the progress memory and the
+// Widens a version-2 dataset's scalar rows (14) to version 3's 17: the progress memory and the
 // steps walked, recomputed from each episode's goal distances in step order by the env's own
 // ProgressMemory (on the stored float32 values). Rows of one episode must be consecutive.
 constexpr float kMaxGoalDistance = 1e6f;  // m: keeps every difference of two within float range
@@ -123,7 +123,7 @@ Status AddProgressMemory(DemoDataset* dataset) {
     out[kGoalRetreat] = static_cast<float>(out[kGoalDistance] - memory.best_goal_distance);
     out[kElapsedSteps] = static_cast<float>(steps);
   };
-  std::vector<float> scalars(static_cast<std::size_t>(n) * kScalarCount), next(scalars.size());
+  std::vector<float> scalars(static_cast<std::size_t>(n) * kScalarCountV3), next(scalars.size());
   ProgressMemory memory;
   for (int i = 0; i < n; ++i) {
     const float goal = dataset->scalars[static_cast<std::size_t>(i) * kScalarCountV2 + kGoalDistance];
@@ -142,14 +142,24 @@ Status AddProgressMemory(DemoDataset* dataset) {
                            ": an episode's rows are not consecutive steps from 0, so the version-3 progress memory "
                            "cannot be recomputed: collect the demonstrations again with `carrot collect`");
     }
-    widen(dataset->scalars, i, memory, step, scalars.data() + static_cast<std::size_t>(i) * kScalarCount);
+    widen(dataset->scalars, i, memory, step, scalars.data() + static_cast<std::size_t>(i) * kScalarCountV3);
     ProgressMemory after = memory;
     after.Update(next_goal);
-    widen(dataset->next_scalars, i, after, step + 1, next.data() + static_cast<std::size_t>(i) * kScalarCount);
+    widen(dataset->next_scalars, i, after, step + 1, next.data() + static_cast<std::size_t>(i) * kScalarCountV3);
   }
   dataset->scalars = std::move(scalars);
   dataset->next_scalars = std::move(next);
   return Status::Ok();
+}
+
+// Widens rows of `width` scalars to this carrot's kScalarCount with zeros: the guide's action of
+// observation version 4, which a collection without a guide does not have.
+void PadScalars(int width, std::vector<float>* rows) {
+  if (width == kScalarCount) return;
+  const std::size_t n = rows->size() / width;
+  std::vector<float> wide(n * kScalarCount, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) std::copy_n(rows->begin() + i * width, width, wide.begin() + i * kScalarCount);
+  *rows = std::move(wide);
 }
 
 }  // namespace
@@ -322,10 +332,11 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     const std::vector<std::string> names = Split(scalar_names, ',');
     const std::vector<std::string> expected(ScalarNames().begin(), ScalarNames().end());
     const std::vector<std::string> version2(expected.begin(), expected.begin() + kScalarCountV2);
-    if (names != expected && names != version2) {
+    const std::vector<std::string> version3(expected.begin(), expected.begin() + kScalarCountV3);
+    if (names != expected && names != version3 && names != version2) {
       return Status::Error(name + ": attribute 'scalar_names' does not match this carrot's observation layout (" +
-                           std::to_string(expected.size()) + " scalars, observation version 3, or the first " +
-                           std::to_string(kScalarCountV2) +
+                           std::to_string(expected.size()) + " scalars, observation version 4, or the first " +
+                           std::to_string(kScalarCountV3) + " of version 3 or " + std::to_string(kScalarCountV2) +
                            " of version 2): collect the demonstrations again with `carrot collect`");
     }
     const int width = static_cast<int>(names.size());
@@ -349,6 +360,11 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
     }
     if (width == kScalarCountV2) {
       if (Status widened = AddProgressMemory(&dataset); !widened.ok()) return Status::Error(name + ": " + widened.message());
+    }
+    if (width != kScalarCount && dataset.scalars.size() == dataset.next_scalars.size()) {
+      const int widened = std::max(width, kScalarCountV3);
+      PadScalars(widened, &dataset.scalars);
+      PadScalars(widened, &dataset.next_scalars);
     }
     const int attributes = root.getNumAttrs();
     for (int i = 0; i < attributes; ++i) {

@@ -2,10 +2,11 @@
 // Demonstration datasets (SPEC 9): transitions (s, a, r, s', terminal, timeout) in HDF5 with
 // D4RL-style names. Layout (docs/dataset.md), N transitions:
 //   /observations/grid         uint8   [N, 64, 64]  occupancy grid (perception/occupancy_grid.h)
-//   /observations/scalars      float32 [N, 17]      raw SI scalars, order of sim/navigation_env.h (version 3;
+//   /observations/scalars      float32 [N, 19]      raw SI scalars, order of sim/navigation_env.h (version 4;
+//                                                   files of version 3, with 17, read with the guide 0;
 //                                                   files of version 2, with 14, gain the memory on reading)
 //   /next_observations/grid    uint8   [N, 64, 64]
-//   /next_observations/scalars float32 [N, 17]
+//   /next_observations/scalars float32 [N, 19]
 //   /actions                   float32 [N, 2]       (d_c m, phi_c rad)
 //   /rewards                   float32 [N]
 //   /terminals                 uint8   [N]          1: success, collision or fall (no bootstrap)

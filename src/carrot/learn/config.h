@@ -21,7 +21,8 @@ struct NetworkConfig {
   double log_std_max = 2.0;
   // Scalar inputs: the observation version's count (sim/navigation_env.h): 14 for version 2
   // (adds omega and the last command; the default), 17 for version 3 (adds the progress memory
-  // and the steps walked), 11 for version 1 (policies trained before version 2).
+  // and the steps walked), 19 for version 4 (adds a guide's action, which the policy corrects),
+  // 11 for version 1 (policies trained before version 2).
   int scalar_inputs = 14;
 
   std::string ToJson() const;

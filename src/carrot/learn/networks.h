@@ -7,7 +7,7 @@
 // cores LibTorch 1.13 spends most of an update in the 64 x 64 layer's pooling and ReLU
 // backward, and a stride-2 first layer cut a full SAC update from 110 ms to 38 ms
 // (64 -> 32 -> 16 -> 8 -> 4 cells). The first NetworkConfig::scalar_inputs normalised scalars
-// (sim/navigation_env.h: 14 for observation version 2, 17 for version 3, 11 for version 1) are concatenated to the
+// (sim/navigation_env.h: 14 for observation version 2, 17 for version 3, 19 for version 4, 11 for version 1) are concatenated to the
 // features; the critic also concatenates the normalised action.
 // Actor head: four FC layers -> mean and log-std of a 2-D Gaussian (tanh-squashed outside).
 // Critic head: four FC layers -> scalar Q. SAC uses two critics and their target copies.

@@ -11,6 +11,7 @@
 
 #include "carrot/learn/networks.h"
 #include "carrot/learn/policy_impl.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/squashed_gaussian.h"
 
@@ -61,7 +62,7 @@ NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
   c.scalar_inputs = json.contains("scalar_inputs") ? IntIn(json["scalar_inputs"], "scalar_inputs", 0, kScalarCount)
                                                    : kScalarCountV1;  // absent: observation version 1
   if (ObservationVersion(c.scalar_inputs) == 0)
-    throw std::runtime_error("network 'scalar_inputs' must be 11, 14 or 17 (observation version 1, 2 or 3), is " +
+    throw std::runtime_error("network 'scalar_inputs' must be 11, 14, 17 or 19 (observation version 1 to 4), is " +
                              std::to_string(c.scalar_inputs));
   return c;
 }
@@ -117,6 +118,8 @@ void Policy::Seed(uint64_t seed) { impl_->generator = at::detail::createCPUGener
 
 const std::string& Policy::metadata() const { return impl_->metadata; }
 
+bool Policy::guided() const { return ObservationVersion(impl_->config.scalar_inputs) == kGuidedObservationVersion; }
+
 SubgoalAction Policy::Act(const Observation& observation, bool stochastic) {
   c10::InferenceMode inference;
   const torch::Tensor grid = GridTensor(observation.grid);
@@ -129,14 +132,26 @@ SubgoalAction Policy::Act(const Observation& observation, bool stochastic) {
 }
 
 PolicyPlanner::PolicyPlanner(std::unique_ptr<Policy> policy, bool stochastic, const SubgoalParams& subgoal)
-    : policy_(std::move(policy)), stochastic_(stochastic), subgoal_(subgoal) {}
+    : policy_(std::move(policy)), stochastic_(stochastic), subgoal_(subgoal) {
+  if (policy_->guided()) guide_ = std::make_unique<RrtExpertPlanner>(GuideRrtParams(subgoal_));
+}
 
-void PolicyPlanner::Reset(const Scenario&, uint64_t seed) { policy_->Seed(seed); }
+PolicyPlanner::~PolicyPlanner() = default;
+
+void PolicyPlanner::Reset(const Scenario& scenario, uint64_t seed) {
+  policy_->Seed(seed);
+  if (guide_) guide_->Reset(scenario, seed);
+}
 
 SubgoalCommand PolicyPlanner::Plan(const PlannerObservation& observation) {
   FillObservation(*observation.scenario, observation.walker, *observation.local_map, observation.previous_action,
                   observation.progress, observation.step, &observation_);
-  return CommandFromAction(policy_->Act(observation_, stochastic_), observation.walker, subgoal_);
+  if (!guide_) return CommandFromAction(policy_->Act(observation_, stochastic_), observation.walker, subgoal_);
+  // As NavigationEnv does for a guided training (SetGuide): the guide plans first, the policy corrects it.
+  const SubgoalAction guide = guide_->Plan(observation).action;
+  SetGuideScalars(guide, &observation_);
+  return CommandFromAction(GuidedAction(guide, policy_->Act(observation_, stochastic_), subgoal_), observation.walker,
+                           subgoal_);
 }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePolicyPlanner(const std::string& path, bool stochastic,

@@ -26,6 +26,8 @@ class Policy {
   void Seed(uint64_t seed);
   // Provenance stored in the file (algorithm, episodes, carrot version, ...), as JSON.
   const std::string& metadata() const;
+  // Observation version 4: its action corrects a guide's (GuidedAction, planners/subgoal_planner.h).
+  bool guided() const;
 
   struct Impl;  // learn/policy_impl.h
   const Impl& impl() const { return *impl_; }
@@ -35,10 +37,12 @@ class Policy {
   std::unique_ptr<Impl> impl_;
 };
 
-// `--planner policy`: the policy's action at each step start (SPEC 1, 8).
+// `--planner policy`: the policy's action at each step start (SPEC 1, 8). A guided policy's
+// planner runs its guide (the expert with view local, GuideRrtParams) and walks the corrected action.
 class PolicyPlanner final : public SubgoalPlanner {
  public:
   PolicyPlanner(std::unique_ptr<Policy> policy, bool stochastic, const SubgoalParams& subgoal);
+  ~PolicyPlanner() override;
   std::string name() const override { return "policy"; }
   void Reset(const Scenario& scenario, uint64_t seed) override;
   SubgoalCommand Plan(const PlannerObservation& observation) override;
@@ -48,6 +52,7 @@ class PolicyPlanner final : public SubgoalPlanner {
   bool stochastic_;
   SubgoalParams subgoal_;
   Observation observation_;
+  std::unique_ptr<SubgoalPlanner> guide_;  // guided policies only
 };
 
 // Builds the policy planner from a file (for the planner registry).

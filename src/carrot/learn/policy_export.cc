@@ -16,7 +16,7 @@ namespace {
 
 const std::array<const char*, kScalarCount> kScalarUnits = {"m",   "m", "m/s", "m/s", "rad", "-1 left stance, +1 right", "m",
                                                             "rad", "m", "m",   "m",   "rad/s", "m", "rad",
-                                                            "steps", "m", "steps"};
+                                                            "steps", "m", "steps", "m", "rad"};
 
 std::string AttributeName(const std::string& parameter) {
   std::string name = parameter;
@@ -99,6 +99,12 @@ nlohmann::json Contract(const Policy& policy, const std::filesystem::path& polic
                  {"bounds", {{0.0, bounds.max_subgoal_distance}, {-bounds.max_subgoal_direction, bounds.max_subgoal_direction}}},
                  {"mapping", "u = tanh(mean); d_c = (u_0 + 1) / 2 * d_max, phi_c = u_1 * phi_max (the deterministic action)"},
                  {"use", "c = p + d_c [cos(theta + phi_c), sin(theta + phi_c)], omega_k = phi_c / (N T) (SPEC 1)"}};
+  if (policy.guided()) {
+    j["output"]["guided"] =
+        "observation version 4: the output corrects the guide's action (scalars d_c_guide, phi_c_guide; the RRT-LMPC "
+        "expert with view local, docs/mdp.md): walk (d_c_guide + d_c - d_max / 2, phi_c_guide + phi_c), clipped to "
+        "the bounds, as above";
+  }
   return j;
 }
 

@@ -10,10 +10,11 @@
 namespace carrot::learn {
 
 inline constexpr const char* kContractFormat = "carrot-policy-contract";
-inline constexpr int kContractFormatVersion = 2;  // 2: scalars [B, 17] (observation version 3); 1 took [B, 14]
+// 3: scalars [B, 19] (observation version 4); 2 took [B, 17] (version 3), 1 took [B, 14]
+inline constexpr int kContractFormatVersion = 3;
 
 // Writes (atomically) a TorchScript module whose forward(grid, scalars) maps raw observations to
-// actions: grid [B, 64, 64] of 0/1 cells (any dtype), scalars [B, 17] raw SI values in the order
+// actions: grid [B, 64, 64] of 0/1 cells (any dtype), scalars [B, 19] raw SI values in the order
 // of the contract -> [B, 2] float64 (d_c in m, phi_c in rad), the squashed mean as
 // `carrot run --planner policy` takes it. The normalisation is inside the module.
 // Returns the contract it embeds (extra file policy_contract.json) as JSON: versions,

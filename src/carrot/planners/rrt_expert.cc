@@ -58,6 +58,13 @@ Eigen::Vector2d ToPoint(const ob::State* state) {
 
 }  // namespace
 
+RrtParams GuideRrtParams(const SubgoalParams& subgoal) {
+  RrtParams params;
+  params.view = "local";
+  params.subgoal = subgoal;
+  return params;
+}
+
 std::vector<std::string> RrtAlgorithmNames() { return {"rrt", "rrtstar", "rrtconnect"}; }
 namespace {
 // Every view with its name, in the order the help and errors list them.

@@ -54,6 +54,10 @@ struct RrtParams {
   SubgoalParams subgoal;
 };
 
+// The guide of a guided (observation version 4) policy: the expert with view local, so that it
+// knows what the policy's window shows and no more (docs/mdp.md); the other settings SPEC 9's.
+RrtParams GuideRrtParams(const SubgoalParams& subgoal);
+
 // Names accepted by RrtParams::algorithm and RrtParams::view.
 std::vector<std::string> RrtAlgorithmNames();
 std::vector<std::string> RrtViewNames();

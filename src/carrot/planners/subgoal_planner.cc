@@ -19,6 +19,13 @@ SubgoalCommand CommandFromAction(const SubgoalAction& action, const WalkerState&
   return command;
 }
 
+SubgoalAction GuidedAction(const SubgoalAction& guide, const SubgoalAction& correction, const SubgoalParams& params) {
+  SubgoalAction action;
+  action.distance = std::clamp(guide.distance + correction.distance - 0.5 * params.max_distance, 0.0, params.max_distance);
+  action.direction = std::clamp(guide.direction + correction.direction, -params.max_direction, params.max_direction);
+  return action;
+}
+
 SubgoalAction ActionTowards(const Eigen::Vector2d& target, const WalkerState& walker, const SubgoalParams& params) {
   const Eigen::Vector2d offset = target - walker.com.position;
   SubgoalAction action;

@@ -44,7 +44,7 @@ void SetWalkerState(const WalkerState& state, FootstepInput* input) {
 const std::array<const char*, kScalarCount>& ScalarNames() {
   static const std::array<const char*, kScalarCount> names = {
       "p_x", "p_y", "v_x", "v_y", "theta", "i_l", "d_g", "dtheta_g", "d_o", "G_x", "G_y", "omega", "d_c_prev", "phi_c_prev",
-      "stall_steps", "d_g_retreat", "steps"};
+      "stall_steps", "d_g_retreat", "steps", "d_c_guide", "phi_c_guide"};
   return names;
 }
 
@@ -52,7 +52,8 @@ int ObservationVersion(int scalar_inputs) {
   switch (scalar_inputs) {
     case kScalarCountV1: return 1;
     case kScalarCountV2: return 2;
-    case kScalarCount: return 3;
+    case kScalarCountV3: return 3;
+    case kScalarCount: return kGuidedObservationVersion;
     default: return 0;
   }
 }
@@ -61,7 +62,8 @@ int ObservationScalarCount(int observation_version) {
   switch (observation_version) {
     case 1: return kScalarCountV1;
     case 2: return kScalarCountV2;
-    case 3: return kScalarCount;
+    case 3: return kScalarCountV3;
+    case kGuidedObservationVersion: return kScalarCount;
     default: return 0;
   }
 }
@@ -88,6 +90,9 @@ std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScal
   out[kStallSteps] = static_cast<float>((s[kStallSteps] - stall_half) / stall_half);
   out[kGoalRetreat] = static_cast<float>(s[kGoalRetreat] / kRetreatScale);
   out[kElapsedSteps] = static_cast<float>((s[kElapsedSteps] - kStepsScale) / kStepsScale);
+  const Eigen::Vector2d guide = NormaliseAction({s[kGuideDistance], s[kGuideDirection]}, RewardParams{});
+  out[kGuideDistance] = static_cast<float>(guide.x());
+  out[kGuideDirection] = static_cast<float>(guide.y());
   return out;
 }
 
@@ -109,6 +114,8 @@ const ScalarScaling& NetworkScalarScaling() {
     s.offset[kStallSteps] = s.scale[kStallSteps] = 0.5 * ProgressMemory::kStallCap;
     s.scale[kGoalRetreat] = kRetreatScale;
     s.offset[kElapsedSteps] = s.scale[kElapsedSteps] = kStepsScale;
+    s.offset[kGuideDistance] = s.scale[kGuideDistance] = 0.5 * bounds.max_subgoal_distance;
+    s.scale[kGuideDirection] = bounds.max_subgoal_direction;
     return s;
   }();
   return scaling;
@@ -142,9 +149,13 @@ const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed)
   fallback_.Reset();
   noise_rng_ = DeterministicRng(MixSeed(seed, kNoiseStream));
   pending_.clear();
+  guide_action_ = SubgoalAction{};
+  if (guide_) guide_->Reset(scenario_, seed);
   Observe();
   return observation_;
 }
+
+void NavigationEnv::SetGuide(std::unique_ptr<SubgoalPlanner> guide) { guide_ = std::move(guide); }
 
 void NavigationEnv::Observe() {
   const WalkerState& state = walker_.state();
@@ -173,6 +184,10 @@ void NavigationEnv::Observe() {
   else progress_.Update(goal_distance);
   FillObservation(scenario_, perceived_, local_map_, first_step_ ? SubgoalAction{} : previous_action_, progress_,
                   result_.steps, &observation_);
+  if (guide_) {
+    guide_action_ = guide_->Plan(planner_observation()).action;
+    SetGuideScalars(guide_action_, &observation_);
+  }
 }
 
 WalkerState NavigationEnv::Perceived(const WalkerState& state) const {
@@ -224,6 +239,12 @@ void FillObservation(const Scenario& scenario, const WalkerState& state, const L
   s[kStallSteps] = progress.steps_since_progress;
   s[kGoalRetreat] = s[kGoalDistance] - progress.best_goal_distance;
   s[kElapsedSteps] = steps;
+  s[kGuideDistance] = s[kGuideDirection] = 0.0;
+}
+
+void SetGuideScalars(const SubgoalAction& guide, Observation* out) {
+  out->scalars[kGuideDistance] = guide.distance;
+  out->scalars[kGuideDirection] = guide.direction;
 }
 
 double NavigationEnv::extra_clearance() const {
@@ -236,6 +257,7 @@ PlannerObservation NavigationEnv::planner_observation() const {
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
+  if (guide_) return Step(CommandFromAction(GuidedAction(guide_action_, action, subgoal_), perceived_, subgoal_));
   return Step(CommandFromAction(action, perceived_, subgoal_));
 }
 

@@ -8,6 +8,7 @@
 // model-based planner with a full SubgoalCommand whose `action` field is what the reward sees.
 #include <array>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -89,15 +90,24 @@ enum ScalarIndex : int {
   kStallSteps,          // steps since the memory's best d_g last fell (by >= 5 cm), capped at 50
   kGoalRetreat,         // d_g minus the memory's best d_g, m (>= -0.05)
   kElapsedSteps,        // walking steps taken in this episode
+  // Observation version 4, the guided policy (docs/mdp.md, "Observation version 4"): the action a
+  // guide planner with the policy's own information (the RRT expert with view local,
+  // GuideRrtParams in planners/rrt_expert.h) commands at this step. A version-4 policy's action is
+  // a correction of it (GuidedAction in planners/subgoal_planner.h). 0 when no guide runs.
+  kGuideDistance,       // d_c of the guide's action, m
+  kGuideDirection,      // phi_c of the guide's action, rad
   kScalarCount
 };
 // Version 1 observed the first 11 scalars (kGoalY and before), version 2 the first 14
-// (kPreviousDirection and before): networks trained on them read only those.
+// (kPreviousDirection and before), version 3 the first 17 (kElapsedSteps and before): networks
+// trained on them read only those.
 inline constexpr int kScalarCountV1 = kGoalY + 1;
 inline constexpr int kScalarCountV2 = kPreviousDirection + 1;
-// The observation version whose networks read `scalar_inputs` scalars (1, 2 or 3), or 0 if none.
+inline constexpr int kScalarCountV3 = kElapsedSteps + 1;
+inline constexpr int kGuidedObservationVersion = 4;
+// The observation version whose networks read `scalar_inputs` scalars (1 to 4), or 0 if none.
 int ObservationVersion(int scalar_inputs);
-// The scalar count of observation version 1, 2 or 3 (0 for any other version).
+// The scalar count of observation version 1 to 4 (0 for any other version).
 int ObservationScalarCount(int observation_version);
 const std::array<const char*, kScalarCount>& ScalarNames();
 
@@ -108,7 +118,8 @@ struct Observation {
 
 // Network inputs (documented in docs/mdp.md): positions and goal / 10 m, velocities / 1 m/s,
 // angles / pi, i_l as is, d_g / 15 m, d_o / 4.5 m; omega / 0.5 rad/s, the last command as the
-// action is normalised (2 d_c / 3 - 1, phi_c / (pi / 4)). Grid cells stay 0/1.
+// action is normalised (2 d_c / 3 - 1, phi_c / (pi / 4)), and so is the guide's action. Grid cells
+// stay 0/1.
 std::array<float, kScalarCount> NormalisedScalars(const std::array<double, kScalarCount>& scalars);
 inline std::array<float, kScalarCount> NormalisedScalars(const Observation& observation) {
   return NormalisedScalars(observation.scalars);
@@ -119,10 +130,12 @@ void SetWalkerState(const WalkerState& state, FootstepInput* input);
 
 // The observation of `state` in `scenario`, given its already computed local map, the last
 // command's action (zero before the first step), the progress memory at this step's start and
-// the walking steps taken.
+// the walking steps taken. The guide's scalars are left 0 (SetGuideScalars fills them).
 void FillObservation(const Scenario& scenario, const WalkerState& state, const LocalMap& map,
                      const SubgoalAction& previous_action, const ProgressMemory& progress, int steps,
                      Observation* out);
+// Observation version 4: the guide's action at this step start.
+void SetGuideScalars(const SubgoalAction& guide, Observation* out);
 
 struct PathSample {
   double time = 0.0;
@@ -225,10 +238,19 @@ class NavigationEnv {
   // Starts an episode (the scenario is copied). Returns the first observation.
   const Observation& Reset(const Scenario& scenario, uint64_t seed);
 
-  // One walking step driven by a policy action (clipped to the action bounds).
+  // One walking step driven by a policy action (clipped to the action bounds). With a guide, the
+  // action is a version-4 policy's correction of the guide's: GuidedAction(guide_action(), action).
   const StepResult& Step(const SubgoalAction& action);
   // One walking step driven by any planner's command; command.action is what the reward sees.
   const StepResult& Step(const SubgoalCommand& command);
+
+  // Makes every observation from the next Reset on carry `guide`'s action (kGuideDistance,
+  // kGuideDirection), planned on this env's planner_observation(), and Step(SubgoalAction) take
+  // corrections of it (observation version 4). The guide is reset with each episode's seed.
+  void SetGuide(std::unique_ptr<SubgoalPlanner> guide);
+  bool guided() const { return guide_ != nullptr; }
+  // The guide's action at this step start (zero without a guide).
+  const SubgoalAction& guide_action() const { return guide_action_; }
 
   bool done() const { return result_.outcome != Outcome::kRunning; }
   const Observation& observation() const { return observation_; }
@@ -267,6 +289,8 @@ class NavigationEnv {
   EpisodeResult result_;
   SubgoalAction previous_action_;
   ProgressMemory progress_;
+  std::unique_ptr<SubgoalPlanner> guide_;  // observation version 4 only
+  SubgoalAction guide_action_;
   double previous_turn_rate_ = 0.0;
   double discount_power_ = 1.0;  // gamma^t of the next reward
   bool first_step_ = true;

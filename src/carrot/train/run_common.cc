@@ -223,9 +223,12 @@ Status ReadReplayBuffer(torch::serialize::InputArchive& archive, const std::stri
   archive.read("buffer_action", action);
   archive.read("buffer_reward", reward_t);
   const int64_t n = scenario.numel();
-  // Checkpoints written before observation version 3 hold 14 scalars per row; they resume with the
-  // version-3 columns zero, which the version-2 networks of those runs never read.
-  const int64_t width = n > 0 && scalars.numel() == n * kScalarCountV2 ? kScalarCountV2 : kScalarCount;
+  // Checkpoints written before observation version 3 hold 14 scalars per row, those before
+  // version 4 hold 17; they resume with the newer columns zero, which the networks of those runs
+  // never read.
+  int64_t width = kScalarCount;
+  for (int64_t older : {kScalarCountV2, kScalarCountV3})
+    if (n > 0 && scalars.numel() == n * older) width = older;
   if (terminal.numel() != n || scalars.numel() != n * width || next.numel() != n * width ||
       action.numel() != 2 * n || reward_t.numel() != n || added < n) {
     return Status::Error(name + ": corrupt replay buffer (inconsistent lengths)");

@@ -21,6 +21,7 @@
 #include "carrot/learn/squashed_gaussian.h"
 #include "carrot/mpc/lmpc.h"
 #include "carrot/sim/lip_walker.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/sim/navigation_env.h"
 #include "carrot/world/generator.h"
 #include "carrot/world/scenario_io.h"
@@ -113,6 +114,11 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   if (options.batch < 1 || options.replay_capacity < options.batch) {
     return Status::Error("train: the replay capacity must hold at least one batch");
   }
+  const bool guided = ObservationVersion(options.sac.network.scalar_inputs) == kGuidedObservationVersion;
+  if (guided && options.algo != "sac") {
+    return Status::Error("train: observation version 4 (a guided policy) trains with --algo sac only: "
+                         "demonstrations and PPO's rollouts carry no guide");
+  }
   auto scenarios = LoadSuite(options.suite);
   if (!scenarios.ok()) return scenarios.status();
 
@@ -165,6 +171,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   EpisodeParams episode_params;
   episode_params.max_steps = options.max_steps;
   NavigationEnv env(lmpc, walker, episode_params, options.reward);
+  if (guided) env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params())));
 
   const auto started = Clock::now();
   const int64_t first_episode = state.episode;
