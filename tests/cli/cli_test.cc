@@ -106,9 +106,11 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
   const auto out = std::filesystem::path(testing::TempDir()) / "train-guided";
   std::filesystem::remove_all(out);
   const std::string run = "train --algo sac --observation-version 4 --max-steps 3 --random-steps 4 --quiet --out ";
-  ASSERT_EQ(RunCarrot(run + out.string() + " --episodes 2", true).exit_code, 0);
+  ASSERT_EQ(RunCarrot(run + out.string() + " --episodes 2 --guide-correction 0.5", true).exit_code, 0);
   std::ifstream file(out / "config.json");
-  EXPECT_EQ(nlohmann::json::parse(file)["sac"]["network"]["scalar_inputs"], 19);
+  const nlohmann::json network = nlohmann::json::parse(file)["sac"]["network"];
+  EXPECT_EQ(network["scalar_inputs"], 19);
+  EXPECT_EQ(network["guide_correction"], 0.5);
   const auto scenario = TempFile("guided.yaml", "name: g\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n");
   const CommandResult walked = RunCarrot("run --planner policy --policy " + (out / "policy.pt").string() +
                                              " --scenario " + scenario.string() + " --max-steps 3 --json",
@@ -124,6 +126,11 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
   EXPECT_NE(RunCarrot("train --algo sac --observation-version 5 --episodes 1 --quiet --out " + other.string(), true)
                 .exit_code,
             0);
+  const CommandResult unguided =
+      RunCarrot("train --algo sac --guide-correction 0.5 --episodes 1 --quiet --out " + other.string(), true);
+  EXPECT_NE(unguided.exit_code, 0);
+  EXPECT_NE(unguided.output.find("--observation-version 4"), std::string::npos) << unguided.output;
+  EXPECT_FALSE(std::filesystem::exists(other));
 }
 
 TEST(Cli, TrainTakesTheNetworkWidthsAndThePolicyKeepsThem) {

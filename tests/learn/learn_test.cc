@@ -376,6 +376,7 @@ TEST(PolicyFile, EachObservationVersionReadsOnlyItsScalars) {
 TEST(PolicyFile, AGuidedPolicyPlannerCorrectsItsGuideAsTheTrainingEnvDoes) {
   learn::SacConfig config;
   config.network.scalar_inputs = ObservationScalarCount(4);
+  config.network.guide_correction = 0.5;  // the file keeps it, and both sides apply it
   auto made = learn::MakeSacLearner(config, 6);
   ASSERT_TRUE(made.ok());
   const fs::path file = TempFolder("guided") / "policy.pt";
@@ -384,6 +385,7 @@ TEST(PolicyFile, AGuidedPolicyPlannerCorrectsItsGuideAsTheTrainingEnvDoes) {
   ASSERT_TRUE(planner.ok()) << planner.status().message();
   auto policy = learn::Policy::Load(file);
   ASSERT_TRUE(policy.ok());
+  EXPECT_EQ(policy.value()->guide_correction(), 0.5);
   auto suite = LoadSuite("unseen");
   ASSERT_TRUE(suite.ok());
   const Scenario& scenario = suite.value()[2];
@@ -399,13 +401,13 @@ TEST(PolicyFile, AGuidedPolicyPlannerCorrectsItsGuideAsTheTrainingEnvDoes) {
   Lmpc training_lmpc;
   LipWalker training_walker;
   NavigationEnv training(training_lmpc, training_walker, episode);
-  training.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(SubgoalParams{})));
+  training.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(SubgoalParams{})), 0.5);
   training.Reset(scenario, 11);
   int steps = 0;
   double largest_correction = 0.0;
   for (; !training.done(); ++steps) {
     const SubgoalAction correction = policy.value()->Act(training.observation(), false);
-    const SubgoalAction walked = GuidedAction(training.guide_action(), correction, SubgoalParams{});
+    const SubgoalAction walked = GuidedAction(training.guide_action(), correction, SubgoalParams{}, 0.5);
     ASSERT_LT(steps, static_cast<int>(evaluated.trace.steps.size()));
     EXPECT_NEAR(evaluated.trace.steps[steps].command.action.distance, walked.distance, 1e-9) << steps;
     EXPECT_NEAR(evaluated.trace.steps[steps].command.action.direction, walked.direction, 1e-9) << steps;

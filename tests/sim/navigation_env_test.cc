@@ -439,6 +439,11 @@ TEST(NavigationEnv, GuidedActionAddsTheCorrectionWithinTheActionBounds) {
   const SubgoalAction low = GuidedAction({0.5, -0.6}, {0.0, -0.7}, p);
   EXPECT_DOUBLE_EQ(low.distance, 0.0);
   EXPECT_DOUBLE_EQ(low.direction, -p.max_direction);
+  // A share of the range: half of each correction.
+  const SubgoalAction half = GuidedAction(guide, {1.0, -0.5}, p, 0.5);
+  EXPECT_DOUBLE_EQ(half.distance, 1.75);
+  EXPECT_DOUBLE_EQ(half.direction, 0.05);
+  EXPECT_DOUBLE_EQ(GuidedAction(guide, {3.0, 0.78}, p, 0.25).distance, 2.375);
 }
 
 // The diagnostics an episode accumulates, recomputed by hand from its recorded trace.

@@ -100,6 +100,10 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "walked: 17) or 4 (adds a guide's action, which the policy corrects; --algo sac only: 19; "
                       "docs/mdp.md)")
       ->check(CLI::IsMember({2, 3, 4}));
+  command->add_option("--guide-correction", o->sac.network.guide_correction,
+                      "observation version 4: share of the half action range (1.5 m, pi/4) the policy's correction of "
+                      "its guide spans (default 1: any action)")
+      ->check(CLI::Range(0.0, 1.0));
   AddRewardOption(*command, &o->reward.variant, "reward of the env; --demos must be collected with the same");
   command->add_flag("--quiet", o->quiet, "no progress lines");
   auto max_alpha = std::make_shared<double>(0.1);

@@ -24,6 +24,9 @@ struct NetworkConfig {
   // and the steps walked), 19 for version 4 (adds a guide's action, which the policy corrects),
   // 11 for version 1 (policies trained before version 2).
   int scalar_inputs = 14;
+  // Observation version 4 only: the share of the half action range (1.5 m, pi/4) that the
+  // policy's correction of its guide's action spans (GuidedAction); 1 lets it command any action.
+  double guide_correction = 1.0;
 
   std::string ToJson() const;
   bool operator==(const NetworkConfig& other) const = default;

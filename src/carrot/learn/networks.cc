@@ -17,6 +17,7 @@ std::string NetworkConfig::ToJson() const {
   json["log_std_min"] = log_std_min;
   json["log_std_max"] = log_std_max;
   if (scalar_inputs != kScalarCountV1) json["scalar_inputs"] = scalar_inputs;  // absent: observation version 1
+  if (ObservationVersion(scalar_inputs) == kGuidedObservationVersion) json["guide_correction"] = guide_correction;
   return json.dump();
 }
 

@@ -64,6 +64,12 @@ NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
   if (ObservationVersion(c.scalar_inputs) == 0)
     throw std::runtime_error("network 'scalar_inputs' must be 11, 14, 17 or 19 (observation version 1 to 4), is " +
                              std::to_string(c.scalar_inputs));
+  if (json.contains("guide_correction")) {  // absent: 1, the whole range
+    const nlohmann::json& value = json["guide_correction"];
+    if (!value.is_number() || !(value.get<double>() > 0.0 && value.get<double>() <= 1.0))
+      throw std::runtime_error("network 'guide_correction' must be a number in (0, 1]");
+    c.guide_correction = value.get<double>();
+  }
   return c;
 }
 
@@ -120,6 +126,8 @@ const std::string& Policy::metadata() const { return impl_->metadata; }
 
 bool Policy::guided() const { return ObservationVersion(impl_->config.scalar_inputs) == kGuidedObservationVersion; }
 
+double Policy::guide_correction() const { return impl_->config.guide_correction; }
+
 SubgoalAction Policy::Act(const Observation& observation, bool stochastic) {
   c10::InferenceMode inference;
   const torch::Tensor grid = GridTensor(observation.grid);
@@ -150,8 +158,9 @@ SubgoalCommand PolicyPlanner::Plan(const PlannerObservation& observation) {
   // As NavigationEnv does for a guided training (SetGuide): the guide plans first, the policy corrects it.
   const SubgoalAction guide = guide_->Plan(observation).action;
   SetGuideScalars(guide, &observation_);
-  return CommandFromAction(GuidedAction(guide, policy_->Act(observation_, stochastic_), subgoal_), observation.walker,
-                           subgoal_);
+  return CommandFromAction(
+      GuidedAction(guide, policy_->Act(observation_, stochastic_), subgoal_, policy_->guide_correction()),
+      observation.walker, subgoal_);
 }
 
 StatusOr<std::unique_ptr<SubgoalPlanner>> MakePolicyPlanner(const std::string& path, bool stochastic,

@@ -26,8 +26,10 @@ class Policy {
   void Seed(uint64_t seed);
   // Provenance stored in the file (algorithm, episodes, carrot version, ...), as JSON.
   const std::string& metadata() const;
-  // Observation version 4: its action corrects a guide's (GuidedAction, planners/subgoal_planner.h).
+  // Observation version 4: its action corrects a guide's (GuidedAction, planners/subgoal_planner.h)
+  // over this share of the half action range.
   bool guided() const;
+  double guide_correction() const;
 
   struct Impl;  // learn/policy_impl.h
   const Impl& impl() const { return *impl_; }

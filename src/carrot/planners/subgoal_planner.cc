@@ -19,10 +19,13 @@ SubgoalCommand CommandFromAction(const SubgoalAction& action, const WalkerState&
   return command;
 }
 
-SubgoalAction GuidedAction(const SubgoalAction& guide, const SubgoalAction& correction, const SubgoalParams& params) {
+SubgoalAction GuidedAction(const SubgoalAction& guide, const SubgoalAction& correction, const SubgoalParams& params,
+                           double share) {
   SubgoalAction action;
-  action.distance = std::clamp(guide.distance + correction.distance - 0.5 * params.max_distance, 0.0, params.max_distance);
-  action.direction = std::clamp(guide.direction + correction.direction, -params.max_direction, params.max_direction);
+  action.distance =
+      std::clamp(guide.distance + share * (correction.distance - 0.5 * params.max_distance), 0.0, params.max_distance);
+  action.direction =
+      std::clamp(guide.direction + share * correction.direction, -params.max_direction, params.max_direction);
   return action;
 }
 

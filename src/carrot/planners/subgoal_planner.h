@@ -76,10 +76,12 @@ struct SubgoalParams {
 SubgoalCommand CommandFromAction(const SubgoalAction& action, const WalkerState& walker, const SubgoalParams& params);
 
 // A guided (observation version 4) policy's action applied to its guide's (docs/mdp.md): the
-// policy's action a = (d_c, phi_c) read as a correction (d_c - d_max / 2, phi_c), so the centre of
-// its range (d_max / 2, 0), where an untrained squashed-Gaussian actor starts, walks the guide's
-// action unchanged; the sum clipped to the action bounds.
-SubgoalAction GuidedAction(const SubgoalAction& guide, const SubgoalAction& correction, const SubgoalParams& params);
+// policy's action a = (d_c, phi_c) read as a correction `share` x (d_c - d_max / 2, phi_c), so the
+// centre of its range (d_max / 2, 0), where an untrained squashed-Gaussian actor starts, walks the
+// guide's action unchanged; the sum clipped to the action bounds. `share` in (0, 1] narrows the
+// correction to that part of the half range.
+SubgoalAction GuidedAction(const SubgoalAction& guide, const SubgoalAction& correction, const SubgoalParams& params,
+                           double share = 1.0);
 
 // The polar action that points at a world target, clipped to the action bounds.
 SubgoalAction ActionTowards(const Eigen::Vector2d& target, const WalkerState& walker, const SubgoalParams& params);

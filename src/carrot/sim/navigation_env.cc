@@ -155,7 +155,10 @@ const Observation& NavigationEnv::Reset(const Scenario& scenario, uint64_t seed)
   return observation_;
 }
 
-void NavigationEnv::SetGuide(std::unique_ptr<SubgoalPlanner> guide) { guide_ = std::move(guide); }
+void NavigationEnv::SetGuide(std::unique_ptr<SubgoalPlanner> guide, double share) {
+  guide_ = std::move(guide);
+  guide_share_ = share;
+}
 
 void NavigationEnv::Observe() {
   const WalkerState& state = walker_.state();
@@ -257,7 +260,9 @@ PlannerObservation NavigationEnv::planner_observation() const {
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
-  if (guide_) return Step(CommandFromAction(GuidedAction(guide_action_, action, subgoal_), perceived_, subgoal_));
+  if (guide_) {
+    return Step(CommandFromAction(GuidedAction(guide_action_, action, subgoal_, guide_share_), perceived_, subgoal_));
+  }
   return Step(CommandFromAction(action, perceived_, subgoal_));
 }
 

@@ -239,15 +239,16 @@ class NavigationEnv {
   const Observation& Reset(const Scenario& scenario, uint64_t seed);
 
   // One walking step driven by a policy action (clipped to the action bounds). With a guide, the
-  // action is a version-4 policy's correction of the guide's: GuidedAction(guide_action(), action).
+  // action is a version-4 policy's correction of the guide's: GuidedAction(guide_action(), action, share).
   const StepResult& Step(const SubgoalAction& action);
   // One walking step driven by any planner's command; command.action is what the reward sees.
   const StepResult& Step(const SubgoalCommand& command);
 
   // Makes every observation from the next Reset on carry `guide`'s action (kGuideDistance,
   // kGuideDirection), planned on this env's planner_observation(), and Step(SubgoalAction) take
-  // corrections of it (observation version 4). The guide is reset with each episode's seed.
-  void SetGuide(std::unique_ptr<SubgoalPlanner> guide);
+  // corrections of it over `share` of the half action range (observation version 4, GuidedAction).
+  // The guide is reset with each episode's seed.
+  void SetGuide(std::unique_ptr<SubgoalPlanner> guide, double share = 1.0);
   bool guided() const { return guide_ != nullptr; }
   // The guide's action at this step start (zero without a guide).
   const SubgoalAction& guide_action() const { return guide_action_; }
@@ -290,6 +291,7 @@ class NavigationEnv {
   SubgoalAction previous_action_;
   ProgressMemory progress_;
   std::unique_ptr<SubgoalPlanner> guide_;  // observation version 4 only
+  double guide_share_ = 1.0;
   SubgoalAction guide_action_;
   double previous_turn_rate_ = 0.0;
   double discount_power_ = 1.0;  // gamma^t of the next reward

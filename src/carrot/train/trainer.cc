@@ -119,6 +119,9 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     return Status::Error("train: observation version 4 (a guided policy) trains with --algo sac only: "
                          "demonstrations and PPO's rollouts carry no guide");
   }
+  const double share = options.sac.network.guide_correction;
+  if (!(share > 0.0 && share <= 1.0)) return Status::Error("train: --guide-correction must be in (0, 1]");
+  if (!guided && share != 1.0) return Status::Error("train: --guide-correction needs --observation-version 4");
   auto scenarios = LoadSuite(options.suite);
   if (!scenarios.ok()) return scenarios.status();
 
@@ -171,7 +174,10 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   EpisodeParams episode_params;
   episode_params.max_steps = options.max_steps;
   NavigationEnv env(lmpc, walker, episode_params, options.reward);
-  if (guided) env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params())));
+  if (guided) {
+    env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params())),
+                 options.sac.network.guide_correction);
+  }
 
   const auto started = Clock::now();
   const int64_t first_episode = state.episode;
