@@ -11,9 +11,9 @@
 
 #include "carrot/learn/networks.h"
 #include "carrot/learn/policy_impl.h"
-#include "carrot/planners/rrt_expert.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/squashed_gaussian.h"
+#include "carrot/planners/rrt_expert.h"
 
 namespace carrot::learn {
 

@@ -90,7 +90,7 @@ enum ScalarIndex : int {
   kStallSteps,          // steps since the memory's best d_g last fell (by >= 5 cm), capped at 50
   kGoalRetreat,         // d_g minus the memory's best d_g, m (>= -0.05)
   kElapsedSteps,        // walking steps taken in this episode
-  // Observation version 4, the guided policy (docs/mdp.md, "Observation version 4"): the action a
+  // Observation version 4, the guided policy (docs/mdp.md, "State", version 4): the action a
   // guide planner with the policy's own information (the RRT expert with view local,
   // GuideRrtParams in planners/rrt_expert.h) commands at this step. A version-4 policy's action is
   // a correction of it (GuidedAction in planners/subgoal_planner.h). 0 when no guide runs.
