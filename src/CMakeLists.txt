@@ -77,7 +77,9 @@ add_library(carrot_learn STATIC
   carrot/learn/ppo.cc
   carrot/learn/policy.cc
   carrot/learn/policy_export.cc)
-target_link_libraries(carrot_learn PUBLIC carrot_dataset ${TORCH_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# carrot_planners: a guided policy's planner runs the RRT expert as its guide (learn/policy.cc).
+target_link_libraries(carrot_learn PUBLIC carrot_dataset carrot_planners ${TORCH_LIBRARIES}
+                      PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # LibTorch's headers trip GCC 12's -Wextra in many places.
 target_compile_options(carrot_learn PRIVATE -Wno-unused-parameter ${CARROT_TORCH_CLANG_FIX})
 
