@@ -117,6 +117,14 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
                                          false);
   ASSERT_EQ(walked.exit_code, 0) << walked.output;
   EXPECT_EQ(nlohmann::json::parse(walked.output)["episodes"].size(), 1u);
+  // The exported contract says how to apply the correction, with its share.
+  const auto exported = out / "guided.ts";
+  ASSERT_EQ(RunCarrot("export " + (out / "policy.pt").string() + " --out " + exported.string() + " --quiet", true).exit_code, 0);
+  std::ifstream contract_file(out / "policy_contract.json");
+  const nlohmann::json contract = nlohmann::json::parse(contract_file);
+  EXPECT_EQ(contract["observation_version"], 4);
+  EXPECT_EQ(contract["network"]["guide_correction"], 0.5);
+  EXPECT_NE(contract["output"]["guided"].get<std::string>().find("F = network.guide_correction"), std::string::npos);
   const auto other = std::filesystem::path(testing::TempDir()) / "train-guided-ppo";
   const CommandResult refused =
       RunCarrot("train --algo ppo --observation-version 4 --episodes 1 --quiet --out " + other.string(), true);

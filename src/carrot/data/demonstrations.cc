@@ -358,14 +358,13 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path) {
                      ReadColumn(file, name, "/infos/scenario", none, &rows, &dataset.scenario)}) {
       if (!s.ok()) return s;
     }
+    int stored = width;  // scalars per row in memory so far
     if (width == kScalarCountV2) {
       if (Status widened = AddProgressMemory(&dataset); !widened.ok()) return Status::Error(name + ": " + widened.message());
+      stored = kScalarCountV3;
     }
-    if (width != kScalarCount && dataset.scalars.size() == dataset.next_scalars.size()) {
-      const int widened = std::max(width, kScalarCountV3);
-      PadScalars(widened, &dataset.scalars);
-      PadScalars(widened, &dataset.next_scalars);
-    }
+    PadScalars(stored, &dataset.scalars);
+    PadScalars(stored, &dataset.next_scalars);
     const int attributes = root.getNumAttrs();
     for (int i = 0; i < attributes; ++i) {
       H5::Attribute attribute = root.openAttribute(static_cast<unsigned>(i));

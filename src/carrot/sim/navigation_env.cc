@@ -260,10 +260,8 @@ PlannerObservation NavigationEnv::planner_observation() const {
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalAction& action) {
-  if (guide_) {
-    return Step(CommandFromAction(GuidedAction(guide_action_, action, subgoal_, guide_share_), perceived_, subgoal_));
-  }
-  return Step(CommandFromAction(action, perceived_, subgoal_));
+  const SubgoalAction walked = guide_ ? GuidedAction(guide_action_, action, subgoal_, guide_share_) : action;
+  return Step(CommandFromAction(walked, perceived_, subgoal_));
 }
 
 const StepResult& NavigationEnv::Step(const SubgoalCommand& planned_command) {
