@@ -106,11 +106,12 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
   const auto out = std::filesystem::path(testing::TempDir()) / "train-guided";
   std::filesystem::remove_all(out);
   const std::string run = "train --algo sac --observation-version 4 --max-steps 3 --random-steps 4 --quiet --out ";
-  ASSERT_EQ(RunCarrot(run + out.string() + " --episodes 2 --guide-correction 0.5", true).exit_code, 0);
+  ASSERT_EQ(RunCarrot(run + out.string() + " --episodes 2 --guide-correction 0.5 --guide-view memory", true).exit_code, 0);
   std::ifstream file(out / "config.json");
   const nlohmann::json network = nlohmann::json::parse(file)["sac"]["network"];
   EXPECT_EQ(network["scalar_inputs"], 19);
   EXPECT_EQ(network["guide_correction"], 0.5);
+  EXPECT_EQ(network["guide_view"], "memory");
   const auto scenario = TempFile("guided.yaml", "name: g\nstart: {x: 0, y: 0}\ngoal: {x: 2, y: 0}\n");
   const CommandResult walked = RunCarrot("run --planner policy --policy " + (out / "policy.pt").string() +
                                              " --scenario " + scenario.string() + " --max-steps 3 --json",
@@ -124,6 +125,7 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
   const nlohmann::json contract = nlohmann::json::parse(contract_file);
   EXPECT_EQ(contract["observation_version"], 4);
   EXPECT_EQ(contract["network"]["guide_correction"], 0.5);
+  EXPECT_EQ(contract["network"]["guide_view"], "memory");
   EXPECT_NE(contract["output"]["guided"].get<std::string>().find("F = network.guide_correction"), std::string::npos);
   const auto other = std::filesystem::path(testing::TempDir()) / "train-guided-ppo";
   const CommandResult refused =
@@ -138,6 +140,18 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
       RunCarrot("train --algo sac --guide-correction 0.5 --episodes 1 --quiet --out " + other.string(), true);
   EXPECT_NE(unguided.exit_code, 0);
   EXPECT_NE(unguided.output.find("--observation-version 4"), std::string::npos) << unguided.output;
+  const CommandResult remembering =
+      RunCarrot("train --algo sac --guide-view memory --episodes 1 --quiet --out " + other.string(), true);
+  EXPECT_NE(remembering.exit_code, 0);
+  EXPECT_NE(remembering.output.find("--guide-view needs --observation-version 4"), std::string::npos)
+      << remembering.output;
+  // A guide never plans on the whole map.
+  EXPECT_NE(RunCarrot("train --algo sac --observation-version 4 --guide-view global --episodes 1 --quiet --out " +
+                          other.string(),
+                      true)
+                .exit_code,
+            0);
+  EXPECT_FALSE(std::filesystem::exists(other));
   EXPECT_FALSE(std::filesystem::exists(other));
 }
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "carrot/data/collect.h"
@@ -374,49 +375,58 @@ TEST(PolicyFile, EachObservationVersionReadsOnlyItsScalars) {
 // A guided policy's planner (evaluation) walks what the guided env of its training walks: the guide's
 // action, corrected by the policy's action on the observation that carries it.
 TEST(PolicyFile, AGuidedPolicyPlannerCorrectsItsGuideAsTheTrainingEnvDoes) {
-  learn::SacConfig config;
-  config.network.scalar_inputs = ObservationScalarCount(4);
-  config.network.guide_correction = 0.5;  // the file keeps it, and both sides apply it
-  auto made = learn::MakeSacLearner(config, 6);
-  ASSERT_TRUE(made.ok());
-  const fs::path file = TempFolder("guided") / "policy.pt";
-  ASSERT_TRUE(learn::WritePolicyFile(file, *made.value(), "{}").ok());
-  auto planner = learn::MakePolicyPlanner(file.string(), false, SubgoalParams{});
-  ASSERT_TRUE(planner.ok()) << planner.status().message();
-  auto policy = learn::Policy::Load(file);
-  ASSERT_TRUE(policy.ok());
-  EXPECT_EQ(policy.value()->guide_correction(), 0.5);
-  auto suite = LoadSuite("unseen");
-  ASSERT_TRUE(suite.ok());
-  const Scenario& scenario = suite.value()[2];
-  EpisodeParams episode;
-  episode.record_trace = true;
-  episode.max_steps = 25;
+  std::map<std::string, std::vector<double>> directions;  // walked in evaluation, per guide view
+  for (const std::string view : {"local", "memory"}) {
+    SCOPED_TRACE(view);
+    learn::SacConfig config;
+    config.network.scalar_inputs = ObservationScalarCount(4);
+    config.network.guide_correction = 0.5;  // the file keeps it and the guide's view, and both sides apply them
+    config.network.guide_view = view;
+    auto made = learn::MakeSacLearner(config, 6);
+    ASSERT_TRUE(made.ok());
+    const fs::path file = TempFolder("guided-" + view) / "policy.pt";
+    ASSERT_TRUE(learn::WritePolicyFile(file, *made.value(), "{}").ok());
+    auto planner = learn::MakePolicyPlanner(file.string(), false, SubgoalParams{});
+    ASSERT_TRUE(planner.ok()) << planner.status().message();
+    auto policy = learn::Policy::Load(file);
+    ASSERT_TRUE(policy.ok());
+    EXPECT_EQ(policy.value()->guide_correction(), 0.5);
+    EXPECT_EQ(policy.value()->guide_view(), view);
+    auto suite = LoadSuite("unseen");
+    ASSERT_TRUE(suite.ok());
+    const Scenario& scenario = suite.value()[2];
+    EpisodeParams episode;
+    episode.record_trace = true;
+    episode.max_steps = 60;  // long enough for obstacles to leave the window, where the two views part
 
-  Lmpc lmpc;
-  LipWalker walker;
-  NavigationEnv env(lmpc, walker, episode);
-  const EpisodeResult evaluated = RunEpisode(env, *planner.value(), scenario, 11, 0);
+    Lmpc lmpc;
+    LipWalker walker;
+    NavigationEnv env(lmpc, walker, episode);
+    const EpisodeResult evaluated = RunEpisode(env, *planner.value(), scenario, 11, 0);
+    for (const auto& step : evaluated.trace.steps) directions[view].push_back(step.command.action.direction);
 
-  Lmpc training_lmpc;
-  LipWalker training_walker;
-  NavigationEnv training(training_lmpc, training_walker, episode);
-  training.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(SubgoalParams{})), 0.5);
-  training.Reset(scenario, 11);
-  int steps = 0;
-  double largest_correction = 0.0;
-  for (; !training.done(); ++steps) {
-    const SubgoalAction correction = policy.value()->Act(training.observation(), false);
-    const SubgoalAction walked = GuidedAction(training.guide_action(), correction, SubgoalParams{}, 0.5);
-    ASSERT_LT(steps, static_cast<int>(evaluated.trace.steps.size()));
-    EXPECT_NEAR(evaluated.trace.steps[steps].command.action.distance, walked.distance, 1e-9) << steps;
-    EXPECT_NEAR(evaluated.trace.steps[steps].command.action.direction, walked.direction, 1e-9) << steps;
-    largest_correction = std::max(largest_correction, std::abs(walked.direction - training.guide_action().direction));
-    training.Step(correction);
+    Lmpc training_lmpc;
+    LipWalker training_walker;
+    NavigationEnv training(training_lmpc, training_walker, episode);
+    training.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(SubgoalParams{}, view)), 0.5);
+    training.Reset(scenario, 11);
+    int steps = 0;
+    double largest_correction = 0.0;
+    for (; !training.done(); ++steps) {
+      const SubgoalAction correction = policy.value()->Act(training.observation(), false);
+      const SubgoalAction walked = GuidedAction(training.guide_action(), correction, SubgoalParams{}, 0.5);
+      ASSERT_LT(steps, static_cast<int>(evaluated.trace.steps.size()));
+      EXPECT_NEAR(evaluated.trace.steps[steps].command.action.distance, walked.distance, 1e-9) << steps;
+      EXPECT_NEAR(evaluated.trace.steps[steps].command.action.direction, walked.direction, 1e-9) << steps;
+      largest_correction = std::max(largest_correction, std::abs(walked.direction - training.guide_action().direction));
+      training.Step(correction);
+    }
+    EXPECT_EQ(steps, evaluated.steps);
+    EXPECT_EQ(training.result().outcome, evaluated.outcome);
+    EXPECT_GT(largest_correction, 1e-4);  // an untrained actor's correction is not exactly zero
   }
-  EXPECT_EQ(steps, evaluated.steps);
-  EXPECT_EQ(training.result().outcome, evaluated.outcome);
-  EXPECT_GT(largest_correction, 1e-4);  // an untrained actor's correction is not exactly zero
+  // The view reaches the evaluation planner's guide: on this scenario the two guides walk apart.
+  EXPECT_NE(directions["local"], directions["memory"]);
 }
 
 // Every encoder layout trains a network of every observation version on the full-width batch:

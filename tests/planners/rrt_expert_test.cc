@@ -271,6 +271,11 @@ TEST(RrtExpert, TheGuideOfAGuidedPolicyIsTheExpertWithTheLocalView) {
   EXPECT_EQ(guide.subgoal.max_distance, 2.5);
   EXPECT_EQ(guide.iterations, RrtParams{}.iterations);
   EXPECT_TRUE(ValidateRrtParams(guide).ok());
+  // It may also remember what its window has shown, but never plan on the whole map.
+  EXPECT_EQ(GuideRrtParams(subgoal, "memory").view, "memory");
+  EXPECT_TRUE(ValidateRrtParams(GuideRrtParams(subgoal, "memory")).ok());
+  EXPECT_THROW(GuideRrtParams(subgoal, "global"), std::invalid_argument);
+  EXPECT_EQ(GuideViewNames(), (std::vector<std::string>{"local", "memory"}));
 }
 
 TEST(RrtExpert, AnUnknownViewIsRefusedWithTheNamesThereAre) {

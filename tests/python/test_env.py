@@ -60,7 +60,7 @@ class ResetAndStep(unittest.TestCase):
             for key in ("heading", "velocity"):
                 self.assertEqual(ta[key], tb[key])
             self.assertAlmostEqual(b[1], sum(WEIGHTS[k] * tb[k] for k in WEIGHTS) + tb["terminal"], places=9)
-        with self.assertRaisesRegex(ValueError, r"reward .literal. is not a variant \(normalised, paper-literal\)"):
+        with self.assertRaisesRegex(ValueError, r"reward .literal. is not a variant \(normalised, paper-literal, near-barrier\)"):
             carrot.NavigationEnv(reward="literal")
 
     def test_the_same_seed_gives_the_same_episodes(self):

@@ -113,8 +113,9 @@ TEST(Reward, VariantsAreNamed) {
   EXPECT_EQ(ParseRewardVariant("normalised"), RewardVariant::kNormalised);
   EXPECT_EQ(ParseRewardVariant("paper-literal"), RewardVariant::kPaperLiteral);
   EXPECT_FALSE(ParseRewardVariant("literal").has_value());
-  EXPECT_EQ(RewardVariantNames(), (std::vector<std::string>{"normalised", "paper-literal"}));
-  EXPECT_EQ(RewardVariantList(), "normalised, paper-literal");
+  EXPECT_EQ(ParseRewardVariant("near-barrier"), RewardVariant::kNearBarrier);
+  EXPECT_EQ(RewardVariantNames(), (std::vector<std::string>{"normalised", "paper-literal", "near-barrier"}));
+  EXPECT_EQ(RewardVariantList(), "normalised, paper-literal, near-barrier");
   EXPECT_EQ(kParams.variant, RewardVariant::kNormalised);
 }
 
@@ -150,6 +151,42 @@ TEST(Reward, PaperLiteralKeepsEachFormulaAsWritten) {
   const RewardTerms terms = ComputeReward(input, {}, literal);
   EXPECT_NEAR(terms.obstacle, 0.4, 1e-12);
   EXPECT_NEAR(terms.total, 0.2 * 0.766 + 0.1 + 0.25 + 0.2 * 0.65 + 0.25 * 0.4, 1e-12);
+}
+
+// near-barrier: h saturates at 0.5 m of clearance beyond r_robot instead of 2 m; every other
+// term is the normalised variant's.
+TEST(Reward, NearBarrierPaysClearanceOnlyUpToHalfAMetre) {
+  RewardParams near;
+  near.variant = RewardVariant::kNearBarrier;
+  EXPECT_EQ(BarrierScale(near), 0.5);
+  EXPECT_EQ(BarrierScale(kParams), 2.0);
+  const Eigen::Vector2d normal(1.0, 0.0), boundary(0.0, 0.0);
+  // 0.25 m beyond r_robot: half of the near scale, an eighth of the default one.
+  EXPECT_NEAR(NormalisedBarrier(normal, boundary, {0.5, 0.0}, near), 0.5, 1e-12);
+  EXPECT_NEAR(NormalisedBarrier(normal, boundary, {0.5, 0.0}, kParams), 0.125, 1e-12);
+  // 1 m beyond: all of h in near-barrier, half of it by default.
+  EXPECT_EQ(NormalisedBarrier(normal, boundary, {1.25, 0.0}, near), 1.0);
+  EXPECT_NEAR(NormalisedBarrier(normal, boundary, {1.25, 0.0}, kParams), 0.5, 1e-12);
+
+  // A step past a disc of radius 0.25 at (1, 1): its half-plane at p[t-1] = (1, 0) is y <= 0.75,
+  // so the CoM keeps 0.75 - 0.25 = 0.5 m beyond r_robot at both times. Holding it earns h: all of
+  // r_o in near-barrier, a quarter by default. The other terms are the same.
+  const std::vector<Obstacle> disc = {Obstacle::MakeCircle({{1.0, 1.0}, 0.25}).value()};
+  RewardInput input;
+  input.previous_position = {1.0, 0.0};
+  input.position = {1.2, 0.0};
+  input.velocity = {0.6, 0.1};
+  input.goal = {6.0, 0.0};
+  input.action = input.previous_action = {3.0, 0.0};
+  input.steps = 5;
+  const RewardTerms a = ComputeReward(input, disc, near);
+  const RewardTerms b = ComputeReward(input, disc, kParams);
+  EXPECT_NEAR(a.obstacle, 1.0, 1e-12);
+  EXPECT_NEAR(b.obstacle, 0.25, 1e-12);
+  for (double RewardTerms::*term : {&RewardTerms::goal, &RewardTerms::heading, &RewardTerms::action,
+                                    &RewardTerms::velocity, &RewardTerms::terminal})
+    EXPECT_EQ(a.*term, b.*term);
+  EXPECT_NEAR(a.total - b.total, 0.25 * (a.obstacle - b.obstacle), 1e-12);
 }
 
 }  // namespace

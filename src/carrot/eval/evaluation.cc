@@ -106,7 +106,7 @@ std::string Ms(const MeanStd& us, int calls) {
 // Why one method scores more than another on a suite (EpisodeDiagnostics, metrics.h).
 std::string DiagnosticsTable(const Evaluation& e, const std::string& suite) {
   std::ostringstream out;
-  const bool unit = e.reward == RewardVariant::kNormalised;
+  const bool unit = e.reward != RewardVariant::kPaperLiteral;
   out << "Per step: the mean of each reward term ("
       << (unit ? std::string("each in [0, 1]") : "the `" + std::string(RewardVariantName(e.reward)) + "` variant")
       << ") and of w . terms; per episode: R_F and the discounted return at gamma "

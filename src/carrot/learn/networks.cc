@@ -17,7 +17,10 @@ std::string NetworkConfig::ToJson() const {
   json["log_std_min"] = log_std_min;
   json["log_std_max"] = log_std_max;
   if (scalar_inputs != kScalarCountV1) json["scalar_inputs"] = scalar_inputs;  // absent: observation version 1
-  if (ObservationVersion(scalar_inputs) == kGuidedObservationVersion) json["guide_correction"] = guide_correction;
+  if (ObservationVersion(scalar_inputs) == kGuidedObservationVersion) {
+    json["guide_correction"] = guide_correction;
+    json["guide_view"] = guide_view;
+  }
   return json.dump();
 }
 

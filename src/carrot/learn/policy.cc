@@ -70,6 +70,13 @@ NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
       throw std::runtime_error("network 'guide_correction' must be a number in (0, 1]");
     c.guide_correction = value.get<double>();
   }
+  if (json.contains("guide_view")) {  // absent: local, the only view before there was a choice
+    const nlohmann::json& value = json["guide_view"];
+    const auto views = GuideViewNames();
+    if (!value.is_string() || std::find(views.begin(), views.end(), value.get<std::string>()) == views.end())
+      throw std::runtime_error("network 'guide_view' must be \"local\" or \"memory\"");
+    c.guide_view = value.get<std::string>();
+  }
   return c;
 }
 
@@ -128,6 +135,8 @@ bool Policy::guided() const { return ObservationVersion(impl_->config.scalar_inp
 
 double Policy::guide_correction() const { return impl_->config.guide_correction; }
 
+const std::string& Policy::guide_view() const { return impl_->config.guide_view; }
+
 SubgoalAction Policy::Act(const Observation& observation, bool stochastic) {
   c10::InferenceMode inference;
   const torch::Tensor grid = GridTensor(observation.grid);
@@ -141,7 +150,7 @@ SubgoalAction Policy::Act(const Observation& observation, bool stochastic) {
 
 PolicyPlanner::PolicyPlanner(std::unique_ptr<Policy> policy, bool stochastic, const SubgoalParams& subgoal)
     : policy_(std::move(policy)), stochastic_(stochastic), subgoal_(subgoal) {
-  if (policy_->guided()) guide_ = std::make_unique<RrtExpertPlanner>(GuideRrtParams(subgoal_));
+  if (policy_->guided()) guide_ = std::make_unique<RrtExpertPlanner>(GuideRrtParams(subgoal_, policy_->guide_view()));
 }
 
 PolicyPlanner::~PolicyPlanner() = default;

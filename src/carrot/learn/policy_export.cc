@@ -102,7 +102,7 @@ nlohmann::json Contract(const Policy& policy, const std::filesystem::path& polic
   if (policy.guided()) {
     j["output"]["guided"] =
         "observation version 4: the output corrects the guide's action (scalars d_c_guide, phi_c_guide; the RRT-LMPC "
-        "expert with view local, docs/mdp.md): walk (d_c_guide + F (d_c - d_max / 2), phi_c_guide + F phi_c), "
+        "expert with the view network.guide_view, docs/mdp.md): walk (d_c_guide + F (d_c - d_max / 2), phi_c_guide + F phi_c), "
         "clipped to the bounds, as above, with F = network.guide_correction";
   }
   return j;

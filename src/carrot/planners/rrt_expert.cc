@@ -58,9 +58,14 @@ Eigen::Vector2d ToPoint(const ob::State* state) {
 
 }  // namespace
 
-RrtParams GuideRrtParams(const SubgoalParams& subgoal) {
+std::vector<std::string> GuideViewNames() { return {"local", "memory"}; }
+
+RrtParams GuideRrtParams(const SubgoalParams& subgoal, const std::string& view) {
+  const auto views = GuideViewNames();
+  if (std::find(views.begin(), views.end(), view) == views.end())
+    throw std::invalid_argument("a guide's view must be local or memory, is '" + view + "'");
   RrtParams params;
-  params.view = "local";
+  params.view = view;
   params.subgoal = subgoal;
   return params;
 }

@@ -54,9 +54,13 @@ struct RrtParams {
   SubgoalParams subgoal;
 };
 
-// The guide of a guided (observation version 4) policy: the expert with view local, so that it
-// knows what the policy's window shows and no more (docs/mdp.md); the other settings SPEC 9's.
-RrtParams GuideRrtParams(const SubgoalParams& subgoal);
+// The guide of a guided (observation version 4) policy: the expert with view `view`, local (the
+// default: it knows what the policy's window shows and no more) or memory (it also keeps every
+// obstacle the window has shown this episode); never global (docs/mdp.md). The other settings
+// are SPEC 9's. An unknown view throws std::invalid_argument.
+RrtParams GuideRrtParams(const SubgoalParams& subgoal, const std::string& view = "local");
+// The views a guide may have: local and memory.
+std::vector<std::string> GuideViewNames();
 
 // Names accepted by RrtParams::algorithm and RrtParams::view.
 std::vector<std::string> RrtAlgorithmNames();

@@ -7,11 +7,17 @@
 namespace carrot {
 
 const char* RewardVariantName(RewardVariant variant) {
-  return variant == RewardVariant::kPaperLiteral ? "paper-literal" : "normalised";
+  switch (variant) {
+    case RewardVariant::kPaperLiteral: return "paper-literal";
+    case RewardVariant::kNearBarrier: return "near-barrier";
+    case RewardVariant::kNormalised: break;
+  }
+  return "normalised";
 }
 
 namespace {
-constexpr RewardVariant kRewardVariants[] = {RewardVariant::kNormalised, RewardVariant::kPaperLiteral};
+constexpr RewardVariant kRewardVariants[] = {RewardVariant::kNormalised, RewardVariant::kPaperLiteral,
+                                             RewardVariant::kNearBarrier};
 }  // namespace
 
 std::optional<RewardVariant> ParseRewardVariant(const std::string& name) {
@@ -71,10 +77,14 @@ double VelocityReward(double forward_velocity, double lateral_velocity, const Re
   return params.velocity_mix * forward_part + (1.0 - params.velocity_mix) * lateral_part;  // (eq. reward_vel)
 }
 
+double BarrierScale(const RewardParams& params) {
+  return params.variant == RewardVariant::kNearBarrier ? params.near_barrier_scale : params.barrier_scale;
+}
+
 double NormalisedBarrier(const Eigen::Vector2d& normal, const Eigen::Vector2d& boundary_point,
                          const Eigen::Vector2d& position, const RewardParams& params) {
   const double clearance = normal.dot(position - boundary_point) - params.robot_radius;
-  return std::clamp(clearance / params.barrier_scale, 0.0, 1.0);
+  return std::clamp(clearance / BarrierScale(params), 0.0, 1.0);
 }
 
 double ObstacleReward(double barrier_now, double barrier_previous, const RewardParams& params) {
@@ -115,7 +125,7 @@ RewardTerms ComputeReward(const RewardInput& input, const std::vector<Obstacle>&
   double nearest = std::numeric_limits<double>::infinity();
   for (const auto& obstacle : obstacles) {
     if ((obstacle.bounding_center() - input.previous_position).norm() - obstacle.bounding_radius() >
-        params.robot_radius + params.barrier_scale + nearest)
+        params.robot_radius + BarrierScale(params) + nearest)
       continue;
     const BoundaryPoint boundary = obstacle.HullQuery(input.previous_position);
     if (boundary.signed_distance < nearest) {

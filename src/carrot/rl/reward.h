@@ -21,12 +21,15 @@ namespace carrot {
 //     what the formula cannot do without (h, and the actions by their bounds):
 //     r_g = b_g + a_g dd_g unclipped; r_p = d_c/3 - |phi_c|/(pi/4) in [-1, 1];
 //     r_s = 1 - ||a[t] - a[t-1]||_2 on (d_c/3, phi_c/(pi/4)); r_o = h[t] + (zeta - 1) h[t-1] unclipped.
-enum class RewardVariant { kNormalised, kPaperLiteral };
+//   kNearBarrier ("near-barrier", ours, an experiment): normalised, except that h is normalised
+//     over near_barrier_scale (0.5 m) instead of barrier_scale (2 m), so a clearance beyond
+//     r_robot + 0.5 m earns all of r_o and a wider berth earns nothing more.
+enum class RewardVariant { kNormalised, kPaperLiteral, kNearBarrier };
 
 const char* RewardVariantName(RewardVariant variant);
 std::optional<RewardVariant> ParseRewardVariant(const std::string& name);
 std::vector<std::string> RewardVariantNames();
-// "normalised, paper-literal": the names for an error message.
+// "normalised, paper-literal, near-barrier": the names for an error message.
 std::string RewardVariantList();
 
 struct RewardParams {
@@ -49,6 +52,7 @@ struct RewardParams {
   double lateral_limit = 0.4;      // |v_y| <= 0.4 m/s earns the lateral part
   double barrier_zeta = 0.4;       // zeta of the barrier reward
   double barrier_scale = 2.0;      // h is normalised by this distance and clipped to [0, 1], m (ours)
+  double near_barrier_scale = 0.5; // ... by this one in the near-barrier variant, m (ours)
   double robot_radius = 0.25;      // h measures clearance beyond r_robot, m
   double goal_reward_scale = 60.0; // R_F(goal) = 60 exp(-0.4 N_step / T_max) + 40
   double goal_reward_decay = 0.4;
@@ -84,7 +88,10 @@ double ActionReward(const SubgoalAction& action, const SubgoalAction& previous_a
 // r_v = q_v / (1 + exp(-a_v (v_x - b_v))) + (1 - q_v) [|v_y| <= 0.4], robot-frame velocities.
 double VelocityReward(double forward_velocity, double lateral_velocity, const RewardParams& params);
 
-// Normalised half-plane distance h in [0, 1]: (eta . (p - c_o) - r_robot) / scale, clipped.
+// The distance h is normalised by: near_barrier_scale in the near-barrier variant, else barrier_scale.
+double BarrierScale(const RewardParams& params);
+
+// Normalised half-plane distance h in [0, 1]: (eta . (p - c_o) - r_robot) / BarrierScale, clipped.
 double NormalisedBarrier(const Eigen::Vector2d& normal, const Eigen::Vector2d& boundary_point,
                          const Eigen::Vector2d& position, const RewardParams& params);
 
