@@ -102,7 +102,7 @@ class NavigationEnv:
     walker: "lip" (embedded LIP simulator) or "mujoco" (full-body biped).
     Each episode draws a scenario uniformly; reset(options={"scenario": i or name}) picks one.
     options: max_steps, mpc_rate_hz, goal_tolerance, velocity_noise, push_probability, push_magnitude,
-    reward ("normalised" or "paper-literal", docs/reward.md).
+    reward ("normalised", "paper-literal" or "near-barrier", docs/reward.md).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 2.5}
