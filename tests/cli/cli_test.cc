@@ -152,7 +152,6 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
                 .exit_code,
             0);
   EXPECT_FALSE(std::filesystem::exists(other));
-  EXPECT_FALSE(std::filesystem::exists(other));
 }
 
 TEST(Cli, TrainTakesTheNetworkWidthsAndThePolicyKeepsThem) {

@@ -72,8 +72,7 @@ NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
   }
   if (json.contains("guide_view")) {  // absent: local, the only view before there was a choice
     const nlohmann::json& value = json["guide_view"];
-    const auto views = GuideViewNames();
-    if (!value.is_string() || std::find(views.begin(), views.end(), value.get<std::string>()) == views.end())
+    if (!value.is_string() || !IsGuideView(value.get<std::string>()))
       throw std::runtime_error("network 'guide_view' must be \"local\" or \"memory\"");
     c.guide_view = value.get<std::string>();
   }

@@ -60,9 +60,13 @@ Eigen::Vector2d ToPoint(const ob::State* state) {
 
 std::vector<std::string> GuideViewNames() { return {"local", "memory"}; }
 
-RrtParams GuideRrtParams(const SubgoalParams& subgoal, const std::string& view) {
+bool IsGuideView(const std::string& view) {
   const auto views = GuideViewNames();
-  if (std::find(views.begin(), views.end(), view) == views.end())
+  return std::find(views.begin(), views.end(), view) != views.end();
+}
+
+RrtParams GuideRrtParams(const SubgoalParams& subgoal, const std::string& view) {
+  if (!IsGuideView(view))
     throw std::invalid_argument("a guide's view must be local or memory, is '" + view + "'");
   RrtParams params;
   params.view = view;

@@ -61,6 +61,8 @@ struct RrtParams {
 RrtParams GuideRrtParams(const SubgoalParams& subgoal, const std::string& view = "local");
 // The views a guide may have: local and memory.
 std::vector<std::string> GuideViewNames();
+// True when `view` is one of GuideViewNames().
+bool IsGuideView(const std::string& view);
 
 // Names accepted by RrtParams::algorithm and RrtParams::view.
 std::vector<std::string> RrtAlgorithmNames();

@@ -123,7 +123,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   if (!(share > 0.0 && share <= 1.0)) return Status::Error("train: --guide-correction must be in (0, 1]");
   if (!guided && share != 1.0) return Status::Error("train: --guide-correction needs --observation-version 4");
   const std::string& view = options.sac.network.guide_view;
-  if (const auto views = GuideViewNames(); std::find(views.begin(), views.end(), view) == views.end())
+  if (!IsGuideView(view))
     return Status::Error("train: --guide-view must be local or memory, is '" + view + "'");
   if (!guided && view != "local") return Status::Error("train: --guide-view needs --observation-version 4");
   auto scenarios = LoadSuite(options.suite);
@@ -179,7 +179,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   episode_params.max_steps = options.max_steps;
   NavigationEnv env(lmpc, walker, episode_params, options.reward);
   if (guided) {
-    env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params(), options.sac.network.guide_view)),
+    env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params(), view)),
                  options.sac.network.guide_correction);
   }
 
