@@ -102,7 +102,7 @@ TEST(Cli, TrainTakesTheDiscountAndEntropyTarget) {
 
 // Observation version 4: a guided SAC run trains, its policy walks with its guide in `carrot run`,
 // and the trainers without a guide refuse the version before making a run folder.
-TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
+TEST(Cli, TrainsAGuidedPolicyWithSacAndRefusesPpo) {
   const auto out = std::filesystem::path(testing::TempDir()) / "train-guided";
   std::filesystem::remove_all(out);
   const std::string run = "train --algo sac --observation-version 4 --max-steps 3 --random-steps 4 --quiet --out ";
@@ -131,7 +131,7 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
   const CommandResult refused =
       RunCarrot("train --algo ppo --observation-version 4 --episodes 1 --quiet --out " + other.string(), true);
   EXPECT_NE(refused.exit_code, 0);
-  EXPECT_NE(refused.output.find("--algo sac only"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("--algo sac or sac-demo only"), std::string::npos) << refused.output;
   EXPECT_FALSE(std::filesystem::exists(other));
   EXPECT_NE(RunCarrot("train --algo sac --observation-version 5 --episodes 1 --quiet --out " + other.string(), true)
                 .exit_code,
@@ -151,6 +151,49 @@ TEST(Cli, TrainsAGuidedPolicyWithSacOnly) {
                       true)
                 .exit_code,
             0);
+  EXPECT_FALSE(std::filesystem::exists(other));
+}
+
+// Guided demonstrations: carrot collect --guide-view records corrections of a guide, a guided
+// SAC+demo trains on them, and a run whose guide differs from the file's (or has none) is refused
+// with the option that fixes it, before it makes a run folder.
+TEST(Cli, AGuidedSacDemoTrainsOnDemonstrationsCollectedWithItsGuide) {
+  const auto dir = std::filesystem::path(testing::TempDir());
+  const auto scenario = TempFile("guided-demos.yaml", "name: gd\nstart: {x: 0, y: 0}\ngoal: {x: 4, y: 0}\n"
+                                                       "obstacles:\n  - {type: circle, center: [2, 0.2], radius: 0.5}\n");
+  const auto guided = dir / "guided-demos.h5", plain = dir / "plain-demos.h5";
+  const std::string collect = "collect --suite " + scenario.string() + " --transitions 30 --quiet --json --out ";
+  const CommandResult collected = RunCarrot(collect + guided.string() + " --guide-view memory", false);
+  ASSERT_EQ(collected.exit_code, 0) << collected.output;
+  EXPECT_EQ(nlohmann::json::parse(collected.output)["transitions"], 30);
+  EXPECT_TRUE(nlohmann::json::parse(collected.output).contains("clipped_corrections"));
+  ASSERT_EQ(RunCarrot(collect + plain.string(), false).exit_code, 0);
+  EXPECT_NE(RunCarrot(collect + plain.string() + " --guide-view global", true).exit_code, 0);
+  EXPECT_NE(RunCarrot(collect + plain.string() + " --guide-correction 0.5", true).exit_code, 0);
+
+  const auto out = dir / "train-guided-demo";
+  std::filesystem::remove_all(out);
+  const std::string train = "train --algo sac-demo --suite " + scenario.string() +
+                            " --max-steps 3 --episodes 2 --quiet --observation-version 4 --out ";
+  const CommandResult trained = RunCarrot(train + out.string() + " --guide-view memory --demos " + guided.string(), true);
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "policy.pt"));
+
+  const auto other = dir / "train-guided-demo-refused";
+  std::filesystem::remove_all(other);
+  const CommandResult without_guide = RunCarrot(train + other.string() + " --guide-view memory --demos " + plain.string(), true);
+  EXPECT_NE(without_guide.exit_code, 0);
+  EXPECT_NE(without_guide.output.find("carrot collect --guide-view memory"), std::string::npos) << without_guide.output;
+  const CommandResult other_view = RunCarrot(train + other.string() + " --demos " + guided.string(), true);
+  EXPECT_NE(other_view.exit_code, 0);
+  EXPECT_NE(other_view.output.find("view memory and this run's guide has view local"), std::string::npos)
+      << other_view.output;
+  const CommandResult unguided = RunCarrot("train --algo sac-demo --suite " + scenario.string() +
+                                               " --max-steps 3 --episodes 1 --quiet --out " + other.string() +
+                                               " --demos " + guided.string(),
+                                           true);
+  EXPECT_NE(unguided.exit_code, 0);
+  EXPECT_NE(unguided.output.find("they train a guided policy only"), std::string::npos) << unguided.output;
   EXPECT_FALSE(std::filesystem::exists(other));
 }
 

@@ -403,5 +403,62 @@ TEST(Demonstrations, TheRewardVariantIsRecorded) {
   EXPECT_NE(unknown.status().message().find("attribute 'reward'"), std::string::npos);
 }
 
+// Guided demonstrations (CollectOptions::guide_view): the guide runs as in a guided training and
+// fills the guide scalars; each recorded action is the correction that walks the expert's action,
+// so the walk is the unguided collection's and the expert's action comes back through GuidedAction.
+TEST(Demonstrations, AGuidedCollectionRecordsCorrectionsThatWalkTheExpertsActions) {
+  const std::vector<Scenario> suite = {EmbeddedSuite("train").value()[14]};
+  CollectOptions options;
+  options.transitions = 60;
+  CollectStats stats;
+  const DemoDataset plain = CollectDemonstrations(suite, options, &stats).value();
+  options.guide_view = "memory";
+  const DemoDataset guided = CollectDemonstrations(suite, options, &stats).value();
+  ASSERT_EQ(stats.clipped_corrections, 0);
+  ASSERT_EQ(guided.size(), plain.size());
+  EXPECT_EQ(guided.attributes.at("guide_view"), "memory");
+  EXPECT_EQ(guided.attributes.at("guide_correction"), "1");
+  EXPECT_EQ(guided.attributes.at("clipped_corrections"), "0");
+  EXPECT_EQ(plain.attributes.count("guide_view"), 0u);
+  const SubgoalParams subgoal;
+  int corrected = 0;
+  for (int i = 0; i < guided.size(); ++i) {
+    const float* g = guided.scalars.data() + static_cast<std::size_t>(i) * kScalarCount;
+    const float* p = plain.scalars.data() + static_cast<std::size_t>(i) * kScalarCount;
+    for (int k = 0; k < kGuideDistance; ++k) EXPECT_NEAR(g[k], p[k], 1e-4) << i << " " << k;
+    EXPECT_EQ(p[kGuideDistance], 0.0f);
+    EXPECT_GT(g[kGuideDistance], 0.0f) << i;
+    const SubgoalAction guide{g[kGuideDistance], g[kGuideDirection]};
+    const SubgoalAction walked =
+        GuidedAction(guide, {guided.actions[2 * i], guided.actions[2 * i + 1]}, subgoal);
+    EXPECT_NEAR(walked.distance, plain.actions[2 * i], 1e-4) << i;
+    EXPECT_NEAR(walked.direction, plain.actions[2 * i + 1], 1e-4) << i;
+    corrected += std::abs(guided.actions[2 * i] - 1.5f) > 0.05f || std::abs(guided.actions[2 * i + 1]) > 0.05f;
+  }
+  EXPECT_GT(corrected, 0);  // the whole-map expert and the remembering guide disagree somewhere
+  EXPECT_EQ(guided.rewards, plain.rewards);
+
+  // Which runs may train on which file.
+  const fs::path file = TempPath("guided.h5");
+  EXPECT_TRUE(CheckDemoGuide(guided, file, "memory", 1.0).ok());
+  EXPECT_TRUE(CheckDemoGuide(plain, file, "", 1.0).ok());
+  const Status other_view = CheckDemoGuide(guided, file, "local", 1.0);
+  ASSERT_FALSE(other_view.ok());
+  EXPECT_NE(other_view.message().find("carrot collect --guide-view local"), std::string::npos) << other_view.message();
+  EXPECT_NE(other_view.message().find(file.string()), std::string::npos);
+  EXPECT_FALSE(CheckDemoGuide(guided, file, "memory", 0.5).ok());
+  EXPECT_FALSE(CheckDemoGuide(guided, file, "", 1.0).ok());
+  EXPECT_FALSE(CheckDemoGuide(plain, file, "memory", 1.0).ok());
+  // The attributes survive the file.
+  ASSERT_TRUE(WriteDemonstrations(file, guided).ok());
+  EXPECT_TRUE(CheckDemoGuide(ReadDemonstrations(file).value(), file, "memory", 1.0).ok());
+
+  options.guide_view = "global";  // a guide never plans on the whole map
+  EXPECT_FALSE(CollectDemonstrations(suite, options, &stats).ok());
+  options.guide_view.clear();
+  options.guide_correction = 0.5;  // a share without a guide
+  EXPECT_FALSE(CollectDemonstrations(suite, options, &stats).ok());
+}
+
 }  // namespace
 }  // namespace carrot

@@ -134,10 +134,11 @@ learn::OnlineTransition Transition(int scenario) {
 }
 
 // Saves a checkpoint of `counters` and a buffer holding `transitions`, with `edit` applied to
-// the archive last (it may overwrite any key), and loads it back.
+// the archive last (it may overwrite any key), and loads it back (into `out` when given).
 Status SaveAndLoad(const std::string& name, train::RunCounters counters,
                    const std::vector<learn::OnlineTransition>& transitions,
-                   const std::function<void(torch::serialize::OutputArchive&)>& edit = {}) {
+                   const std::function<void(torch::serialize::OutputArchive&)>& edit = {},
+                   std::vector<learn::OnlineTransition>* out = nullptr) {
   learn::ReplayBuffer saved(100);
   for (const auto& t : transitions) saved.Add(t);
   const fs::path path = TempFile(name);
@@ -150,10 +151,12 @@ Status SaveAndLoad(const std::string& name, train::RunCounters counters,
   train::RunCounters loaded_counters;
   DeterministicRng rng(1);
   learn::ReplayBuffer loaded(100);
-  return train::LoadRunCheckpoint(path, train::kCheckpoint, kConfig, &loaded_counters, &rng,
-                                  [&](torch::serialize::InputArchive& archive) {
-                                    return train::ReadReplayBuffer(archive, path.string(), kScenarios, &loaded);
-                                  });
+  const Status status = train::LoadRunCheckpoint(path, train::kCheckpoint, kConfig, &loaded_counters, &rng,
+                                                 [&](torch::serialize::InputArchive& archive) {
+                                                   return train::ReadReplayBuffer(archive, path.string(), kScenarios, &loaded);
+                                                 });
+  if (out) *out = loaded.Entries();
+  return status;
 }
 
 TEST(Checkpoint, CountersWindowsAndBuffersNoRunSavesAreRefused) {
@@ -199,6 +202,45 @@ TEST(Checkpoint, StridedColumnsAreReadAsTheirValues) {
                                       a.write("buffer_reward", torch::full({1}, 2.0f).expand({3}));
                                     });
   EXPECT_TRUE(loaded.ok()) << loaded.message();
+}
+
+// Checkpoints written before observation version 4 hold 17 scalars per replay row, those before
+// version 3 hold 14: they resume with every stored column in place and the newer ones zero.
+TEST(Checkpoint, ReplayRowsOfOlderObservationVersionsResumeWithTheNewColumnsZero) {
+  std::vector<learn::OnlineTransition> rows = {Transition(1), Transition(3)};
+  for (int k = 0; k < kScalarCount; ++k) {
+    rows[0].scalars[k] = k + 1;
+    rows[1].next_scalars[k] = -(k + 1);
+  }
+  for (const int64_t width : {int64_t{kScalarCountV3}, int64_t{kScalarCountV2}}) {
+    std::vector<learn::OnlineTransition> loaded;
+    const auto narrow = [&](torch::serialize::OutputArchive& a) {
+      for (const char* key : {"buffer_scalars", "buffer_next_scalars"}) {
+        torch::Tensor wide = torch::empty({2, kScalarCount}, torch::kFloat64);
+        for (int i = 0; i < 2; ++i) {
+          const auto& values = std::string(key) == "buffer_scalars" ? rows[i].scalars : rows[i].next_scalars;
+          for (int k = 0; k < kScalarCount; ++k) wide[i][k] = values[k];
+        }
+        a.write(key, wide.narrow(1, 0, width).contiguous());
+      }
+    };
+    const Status status = SaveAndLoad("narrow-" + std::to_string(width) + ".pt", train::RunCounters{}, rows, narrow, &loaded);
+    ASSERT_TRUE(status.ok()) << status.message();
+    ASSERT_EQ(loaded.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(loaded[i].scenario, rows[i].scenario);
+      for (int k = 0; k < kScalarCount; ++k) {
+        EXPECT_EQ(loaded[i].scalars[k], k < width ? rows[i].scalars[k] : 0.0) << width << " " << i << " " << k;
+        EXPECT_EQ(loaded[i].next_scalars[k], k < width ? rows[i].next_scalars[k] : 0.0) << width << " " << i << " " << k;
+      }
+    }
+  }
+  // A width of no version is refused.
+  const std::string odd = SaveAndLoad("narrow-odd.pt", train::RunCounters{}, rows, [](torch::serialize::OutputArchive& a) {
+                            a.write("buffer_scalars", torch::zeros({2, 15}, torch::kFloat64));
+                            a.write("buffer_next_scalars", torch::zeros({2, 15}, torch::kFloat64));
+                          }).message();
+  EXPECT_CONTAINS(odd, "corrupt replay buffer (inconsistent lengths)");
 }
 
 }  // namespace

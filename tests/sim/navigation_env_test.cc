@@ -446,6 +446,37 @@ TEST(NavigationEnv, GuidedActionAddsTheCorrectionWithinTheActionBounds) {
   EXPECT_DOUBLE_EQ(GuidedAction(guide, {3.0, 0.78}, p, 0.25).distance, 2.375);
 }
 
+// GuideCorrection inverts GuidedAction inside the policy's range and says when it had to clip.
+TEST(NavigationEnv, GuideCorrectionIsTheCorrectionThatWalksAnAction) {
+  const SubgoalParams p;
+  const SubgoalAction guide{2.0, 0.3};
+  bool clipped = true;
+  const SubgoalAction c = GuideCorrection(guide, {1.2, -0.1}, p, 1.0, &clipped);
+  EXPECT_FALSE(clipped);
+  EXPECT_DOUBLE_EQ(c.distance, 0.7);  // 1.5 + (1.2 - 2.0)
+  EXPECT_DOUBLE_EQ(c.direction, -0.4);
+  const SubgoalAction walked = GuidedAction(guide, c, p);
+  EXPECT_DOUBLE_EQ(walked.distance, 1.2);
+  EXPECT_DOUBLE_EQ(walked.direction, -0.1);
+  // The guide's own action is the centre of the range.
+  const SubgoalAction same = GuideCorrection(guide, guide, p, 1.0, &clipped);
+  EXPECT_FALSE(clipped);
+  EXPECT_DOUBLE_EQ(same.distance, 1.5);
+  EXPECT_DOUBLE_EQ(same.direction, 0.0);
+  // A share of the range scales the correction up: half a share needs twice the correction.
+  const SubgoalAction half = GuideCorrection(guide, {2.5, 0.2}, p, 0.5, &clipped);
+  EXPECT_FALSE(clipped);
+  EXPECT_DOUBLE_EQ(half.distance, 2.5);
+  EXPECT_DOUBLE_EQ(half.direction, -0.2);
+  EXPECT_DOUBLE_EQ(GuidedAction(guide, half, p, 0.5).distance, 2.5);
+  // Farther than the range reaches: clipped, and the walked action falls short of the asked one.
+  const SubgoalAction far = GuideCorrection({3.0, 0.7}, {0.5, -0.7}, p, 1.0, &clipped);
+  EXPECT_TRUE(clipped);
+  EXPECT_DOUBLE_EQ(far.distance, 0.0);
+  EXPECT_DOUBLE_EQ(far.direction, -p.max_direction);
+  EXPECT_DOUBLE_EQ(GuidedAction({3.0, 0.7}, far, p).distance, 1.5);
+}
+
 // The diagnostics an episode accumulates, recomputed by hand from its recorded trace.
 TEST(NavigationEnv, DiagnosticsMatchTheRecordedTrace) {
   Lmpc lmpc;

@@ -17,18 +17,21 @@ File layout (HDF5, D4RL-style names; N transitions):
   /observations/grid          uint8   [N,64,64]  occupancy grid, row 0 = 4.5 m ahead, col 0 = 3 m left
   /observations/scalars       float32 [N,19]     p_x p_y v_x v_y theta i_l d_g dtheta_g d_o G_x G_y
                                                  omega d_c_prev phi_c_prev stall_steps d_g_retreat steps
-                                                 d_c_guide phi_c_guide (SI; observation version 4; no
-                                                 guide runs, so the last two are 0; files of version 3
-                                                 with the first 17 and of version 2 with 14 still read)
+                                                 d_c_guide phi_c_guide (SI; observation version 4; the
+                                                 last two are 0 unless --guide-view runs a guide; files
+                                                 of version 3 with the first 17 and of version 2 with 14
+                                                 still read)
   /next_observations/grid     uint8   [N,64,64]
   /next_observations/scalars  float32 [N,19]
-  /actions                    float32 [N,2]      d_c (m, [0,3]), phi_c (rad, [-pi/4,pi/4])
+  /actions                    float32 [N,2]      d_c (m, [0,3]), phi_c (rad, [-pi/4,pi/4]); with
+                                                 --guide-view the correction of the guide's action
   /rewards                    float32 [N]
   /terminals                  uint8   [N]        success, collision or fall
   /timeouts                   uint8   [N]        time-out at T_max, or the cut at the last transition
   /infos/episode, /infos/step, /infos/scenario   int32 [N]
 Root attributes: format, format_version, carrot_version, created_utc, suite, seed, planner, reward and
-rrt_* settings, action_noise, greedy_chance, greedy_steps, episodes, expert_success_rate, terminal_share,
+rrt_* settings, action_noise, greedy_chance, greedy_steps, guide_view, guide_correction and
+clipped_corrections (guided only), episodes, expert_success_rate, terminal_share,
 scalar_names, scenario_names, complete (= 1, written last). The file is written to a temporary name
 and renamed when done.
 See docs/dataset.md for an h5py example.)";
@@ -63,6 +66,15 @@ void AddCollectCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--greedy-steps", o->collect.greedy_steps, "steps of each goal-direct segment (default 20)")
       ->check(CLI::Range(1, 1000));
+  command->add_option("--guide-view", o->collect.guide_view,
+                      "guided demonstrations, for carrot train --algo sac-demo --observation-version 4: a guide "
+                      "with this view (local or memory) plans at every step, and the expert's action is recorded "
+                      "as the correction of the guide's that walks it (default: no guide)")
+      ->check(CLI::IsMember(GuideViewNames()));
+  command->add_option("--guide-correction", o->collect.guide_correction,
+                      "guided demonstrations: share of the half action range the correction spans; must equal "
+                      "the training's --guide-correction (default 1)")
+      ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--json", o->json, "print the collection statistics as JSON on stdout");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   AddRrtOptions(*command, &o->collect.rrt);
@@ -94,6 +106,7 @@ void AddCollectCommand(CLI::App& app) {
     json["falls"] = stats.falls;
     json["timeouts"] = stats.timeouts;
     json["greedy_transitions"] = stats.greedy_transitions;
+    if (!o->collect.guide_view.empty()) json["clipped_corrections"] = stats.clipped_corrections;
     json["terminal_share"] = static_cast<double>(stats.terminal_transitions) / dataset->size();
     json["seconds"] = stats.seconds;
     json["bytes"] = error ? 0 : bytes;

@@ -97,7 +97,8 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto observation_version = std::make_shared<int>(2);
   command->add_option("--observation-version", *observation_version,
                       "networks' scalar inputs: 2 (default: 14 scalars), 3 (adds the progress memory and the steps "
-                      "walked: 17) or 4 (adds a guide's action, which the policy corrects; --algo sac only: 19; "
+                      "walked: 17) or 4 (adds a guide's action, which the policy corrects; --algo sac, or sac-demo "
+                      "with demonstrations from carrot collect --guide-view: 19; "
                       "docs/mdp.md)")
       ->check(CLI::IsMember({2, 3, 4}));
   command->add_option("--guide-correction", o->sac.network.guide_correction,

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <memory>
 
 #include "carrot/core/version.h"
 #include "carrot/sim/lip_walker.h"
@@ -67,6 +68,12 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   if (!(options.greedy_chance >= 0.0 && options.greedy_chance <= 1.0))
     return Status::Error("collect: --greedy-chance must be in [0, 1]");
   if (options.greedy_steps < 1) return Status::Error("collect: --greedy-steps must be at least 1");
+  const bool guided = !options.guide_view.empty();
+  if (guided && !IsGuideView(options.guide_view))
+    return Status::Error("collect: --guide-view must be local or memory, is '" + options.guide_view + "'");
+  const double share = options.guide_correction;
+  if (!(share > 0.0 && share <= 1.0)) return Status::Error("collect: --guide-correction must be in (0, 1]");
+  if (!guided && share != 1.0) return Status::Error("collect: --guide-correction needs --guide-view");
   SubgoalParams subgoal;
   subgoal.horizon = options.lmpc.horizon;
   subgoal.step_duration = options.lip.step_duration;
@@ -77,6 +84,7 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   Lmpc lmpc(options.lmpc, options.lip);
   LipWalker walker(options.lip, DisturbanceParams{});
   NavigationEnv env(lmpc, walker, options.episode, options.reward, OccupancyGridParams{}, subgoal);
+  if (guided) env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(subgoal, options.guide_view)), share);
 
   DemoDataset dataset;
   for (const auto& scenario : suite) dataset.scenario_names.push_back(scenario.name);
@@ -99,9 +107,15 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
       const PlannerObservation& observation = env.planner_observation();
       const SubgoalCommand command =
           Perturbed(expert.Plan(observation), observation, subgoal, options, perturbation, stats);
-      const StepResult& result = env.Step(command);
+      SubgoalAction recorded = command.action;
+      if (guided) {
+        bool clipped = false;
+        recorded = GuideCorrection(env.guide_action(), command.action, subgoal, share, &clipped);
+        stats->clipped_corrections += clipped ? 1 : 0;
+      }
+      const StepResult& result = guided ? env.Step(recorded) : env.Step(command);
       const bool cut = !env.done() && dataset.size() + 1 == options.transitions;
-      dataset.Add(before, command.action, result.reward.total, env.observation(), result.terminated,
+      dataset.Add(before, recorded, result.reward.total, env.observation(), result.terminated,
                   result.truncated || cut, episode, step++, index);
       stats->terminal_transitions += result.terminated ? 1 : 0;
       stats->timeout_transitions += (result.truncated || cut) ? 1 : 0;
@@ -135,6 +149,11 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   a["action_noise"] = Number(options.action_noise);
   a["greedy_chance"] = Number(options.greedy_chance);
   a["greedy_steps"] = std::to_string(options.greedy_steps);
+  if (guided) {
+    a["guide_view"] = options.guide_view;
+    a["guide_correction"] = Number(share);
+    a["clipped_corrections"] = std::to_string(stats->clipped_corrections);
+  }
   a["walker"] = "lip";
   a["mpc_rate_hz"] = Number(options.episode.mpc_rate_hz);
   a["max_steps"] = std::to_string(options.episode.max_steps);

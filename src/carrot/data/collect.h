@@ -31,6 +31,14 @@ struct CollectOptions {
   // subgoal), which ends pressed against any obstacle in the way; the expert then takes over.
   double greedy_chance = 0.0;
   int greedy_steps = 20;
+  // Guided demonstrations, for a guided (observation version 4) SAC+demo: a guide with this view
+  // (local or memory; empty: none) plans at every step start as in a guided training
+  // (NavigationEnv::SetGuide), its action fills the observation's guide scalars, and the expert's
+  // action is recorded as the correction of the guide's that walks it (GuideCorrection, over
+  // guide_correction of the half range). A correction the range cannot reach is clipped, and the
+  // clipped one is walked and recorded, so each row stays a real transition.
+  std::string guide_view;
+  double guide_correction = 1.0;
 };
 
 struct CollectStats {
@@ -43,6 +51,7 @@ struct CollectStats {
   int terminal_transitions = 0;
   int timeout_transitions = 0;  // time-outs plus the cut
   int greedy_transitions = 0;   // walked in a goal-direct segment (CollectOptions::greedy_chance)
+  int clipped_corrections = 0;  // guided: expert actions the correction range could not reach
   double seconds = 0.0;
   double success_rate() const { return complete_episodes ? static_cast<double>(successes) / complete_episodes : 0.0; }
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -389,6 +390,38 @@ StatusOr<RewardVariant> DemoRewardVariant(const DemoDataset& dataset, const std:
   if (auto variant = ParseRewardVariant(found->second)) return *variant;
   return Status::Error(path.string() + ": attribute 'reward' is '" + found->second +
                        "', not a reward variant (" + RewardVariantList() + ")");
+}
+
+Status CheckDemoGuide(const DemoDataset& dataset, const std::filesystem::path& path, const std::string& view,
+                      double share) {
+  const auto attribute = [&](const char* key) {
+    const auto found = dataset.attributes.find(key);
+    return found == dataset.attributes.end() ? std::string() : found->second;
+  };
+  const std::string demo_view = attribute("guide_view");
+  if (demo_view == view) {
+    if (view.empty()) return Status::Ok();
+    char* end = nullptr;
+    const std::string text = attribute("guide_correction");
+    const double demo_share = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0') {
+      return Status::Error(path.string() + ": attribute 'guide_correction' is '" + text + "', not a number");
+    }
+    if (std::abs(demo_share - share) <= 1e-6 * share) return Status::Ok();
+    return Status::Error(path.string() + ": its actions correct the guide over " + text + " of the half range and this run's over " +
+                         std::to_string(share) + ": collect them again with carrot collect --guide-correction " + std::to_string(share));
+  }
+  if (demo_view.empty()) {
+    return Status::Error(path.string() + ": collected without a guide, so its actions are not corrections of this run's guide (view " +
+                         view + "): collect them again with carrot collect --guide-view " + view);
+  }
+  if (view.empty()) {
+    return Status::Error(path.string() + ": collected with a guide (view " + demo_view +
+                         "), so its actions are corrections: they train a guided policy only (--observation-version 4 --guide-view " +
+                         demo_view + ")");
+  }
+  return Status::Error(path.string() + ": its actions correct a guide with view " + demo_view + " and this run's guide has view " +
+                       view + ": collect them again with carrot collect --guide-view " + view);
 }
 
 }  // namespace carrot

@@ -73,4 +73,11 @@ StatusOr<DemoDataset> ReadDemonstrations(const std::filesystem::path& path);
 // normalised for files written before the variants existed. An unknown name is an error naming `path`.
 StatusOr<RewardVariant> DemoRewardVariant(const DemoDataset& dataset, const std::filesystem::path& path);
 
+// Whether the dataset's actions are what a run with guide view `view` (empty: no guide) and
+// correction share `share` walks: a guided collection (attributes 'guide_view' and
+// 'guide_correction', CollectOptions) records corrections of its guide, an unguided one plain
+// actions. A mismatch is an error naming `path` and the carrot collect option that fixes it.
+Status CheckDemoGuide(const DemoDataset& dataset, const std::filesystem::path& path, const std::string& view,
+                      double share);
+
 }  // namespace carrot

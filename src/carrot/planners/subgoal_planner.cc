@@ -29,6 +29,17 @@ SubgoalAction GuidedAction(const SubgoalAction& guide, const SubgoalAction& corr
   return action;
 }
 
+SubgoalAction GuideCorrection(const SubgoalAction& guide, const SubgoalAction& action, const SubgoalParams& params,
+                              double share, bool* clipped) {
+  const double distance = 0.5 * params.max_distance + (action.distance - guide.distance) / share;
+  const double direction = (action.direction - guide.direction) / share;
+  SubgoalAction correction;
+  correction.distance = std::clamp(distance, 0.0, params.max_distance);
+  correction.direction = std::clamp(direction, -params.max_direction, params.max_direction);
+  if (clipped) *clipped = correction.distance != distance || correction.direction != direction;
+  return correction;
+}
+
 SubgoalAction ActionTowards(const Eigen::Vector2d& target, const WalkerState& walker, const SubgoalParams& params) {
   const Eigen::Vector2d offset = target - walker.com.position;
   SubgoalAction action;

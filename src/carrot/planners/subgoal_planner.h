@@ -82,6 +82,12 @@ SubgoalCommand CommandFromAction(const SubgoalAction& action, const WalkerState&
 // correction to that part of the half range.
 SubgoalAction GuidedAction(const SubgoalAction& guide, const SubgoalAction& correction, const SubgoalParams& params,
                            double share = 1.0);
+// The correction that GuidedAction turns into `action` (both inside the action bounds), clipped to
+// the policy's range ([0, d_max] x [-phi_max, phi_max]): (d_max / 2 + (d - d_guide) / share,
+// (phi - phi_guide) / share). When the clip bites, GuidedAction of the result is not `action`;
+// `clipped`, when given, says so. How a guided demonstration records the expert's action.
+SubgoalAction GuideCorrection(const SubgoalAction& guide, const SubgoalAction& action, const SubgoalParams& params,
+                              double share = 1.0, bool* clipped = nullptr);
 
 // The polar action that points at a world target, clipped to the action bounds.
 SubgoalAction ActionTowards(const Eigen::Vector2d& target, const WalkerState& walker, const SubgoalParams& params);

@@ -115,9 +115,9 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     return Status::Error("train: the replay capacity must hold at least one batch");
   }
   const bool guided = ObservationVersion(options.sac.network.scalar_inputs) == kGuidedObservationVersion;
-  if (guided && options.algo != "sac") {
-    return Status::Error("train: observation version 4 (a guided policy) trains with --algo sac only: "
-                         "demonstrations and PPO's rollouts carry no guide");
+  if (guided && options.algo != "sac" && options.algo != "sac-demo") {
+    return Status::Error("train: observation version 4 (a guided policy) trains with --algo sac or sac-demo only: "
+                         "PPO's rollouts carry no guide, and a guided CQL has not been tried");
   }
   const double share = options.sac.network.guide_correction;
   if (!(share > 0.0 && share <= 1.0)) return Status::Error("train: --guide-correction must be in (0, 1]");
@@ -139,6 +139,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     if (demos->size() == 0) return Status::Error(options.demos.string() + ": no transitions");
     auto demo_reward = DemoRewardVariant(*demos, options.demos);
     if (!demo_reward.ok()) return demo_reward.status();
+    if (Status s = CheckDemoGuide(*demos, options.demos, guided ? view : std::string(), share); !s.ok()) return s;
     if (demo_reward.value() != options.reward.variant) {
       const char* run = RewardVariantName(options.reward.variant);
       return Status::Error(options.demos.string() + ": its rewards are '" + RewardVariantName(demo_reward.value()) +
