@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "carrot/body/mujoco_walker.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/world/scenario_io.h"
 
 namespace carrot::python {
@@ -98,6 +99,12 @@ EnvParts MakeEnvParts(const EnvConfig& config) {
   return {std::move(controller.value()), std::move(walker.value())};
 }
 
+void AttachGuide(const EnvConfig& config, NavigationEnv& env) {
+  if (config.guide_view.empty()) return;
+  env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params(), config.guide_view)),
+               config.guide_correction);
+}
+
 py::dict ObservationDict(const Observation& observation) {
   py::array_t<uint8_t> grid({OccupancyGrid::kCells, OccupancyGrid::kCells});
   py::array_t<double> scalars(kScalarCount);
@@ -128,6 +135,7 @@ Observation ObservationFrom(const py::dict& observation) {
 Env::Env(EnvConfig config, uint64_t seed) : config_(std::move(config)), parts_(MakeEnvParts(config_)), rng_(seed) {
   env_ = std::make_unique<NavigationEnv>(*parts_.controller, *parts_.walker, config_.episode, config_.reward,
                                          OccupancyGridParams{}, SubgoalParamsFor(config_.stack));
+  AttachGuide(config_, *env_);
 }
 
 int Env::ScenarioIndex(const py::object& scenario) {
@@ -268,7 +276,9 @@ VectorEnv::VectorEnv(EnvConfig config, int size, uint64_t seed, int threads)
     : config_(std::move(config)),
       batch_(size, [this]() { return MakeEnvParts(config_); }, threads, config_.episode, config_.reward,
              SubgoalParamsFor(config_.stack)),
-      rng_(seed) {}
+      rng_(seed) {
+  for (int i = 0; i < batch_.size(); ++i) AttachGuide(config_, batch_.env(i));
+}
 
 void VectorEnv::StartEpisode(int i) {
   const int index = rng_.UniformInt(0, static_cast<int>(config_.scenarios.size()) - 1);

@@ -25,6 +25,11 @@ struct EnvConfig {
   StackOptions stack;
   EpisodeParams episode;
   RewardParams reward;
+  // A guide (observation version 4, docs/mdp.md): local or memory runs one in every env, as a
+  // guided training does; empty: none. Actions are then corrections of its action over
+  // guide_correction of the half range.
+  std::string guide_view;
+  double guide_correction = 1.0;
 };
 
 // Scenarios from a suite name, a path, or YAML texts (one scenario or a list per text).
@@ -34,6 +39,8 @@ std::vector<Scenario> ScenariosFrom(const py::object& source);
 
 // A controller and walker for `config` (the LMPC every planner runs on).
 EnvParts MakeEnvParts(const EnvConfig& config);
+// Gives `env` the guide `config` asks for (none when guide_view is empty).
+void AttachGuide(const EnvConfig& config, NavigationEnv& env);
 
 class Env {
  public:

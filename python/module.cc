@@ -10,6 +10,7 @@
 #include "carrot/eval/run_json.h"
 #include "carrot/eval/runner.h"
 #include "carrot/learn/policy.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/world/scenario_io.h"
 #include "envs.h"
 
@@ -35,11 +36,21 @@ EnvConfig ConfigFrom(const py::object& source, const std::string& walker, const 
       const auto variant = ParseRewardVariant(name);
       if (!variant) throw py::value_error("reward '" + name + "' is not a variant (" + RewardVariantList() + ")");
       config.reward.variant = *variant;
+    } else if (key == "guide_view") {
+      config.guide_view = value.is_none() ? std::string() : value.cast<std::string>();
+      if (!config.guide_view.empty() && !IsGuideView(config.guide_view))
+        throw py::value_error("guide_view must be local or memory (or None), is '" + config.guide_view + "'");
+    } else if (key == "guide_correction") {
+      config.guide_correction = value.cast<double>();
     } else
       throw py::type_error("unknown option '" + key +
                            "' (known: max_steps, mpc_rate_hz, goal_tolerance, velocity_noise, push_probability, "
-                           "push_magnitude, reward)");
+                           "push_magnitude, reward, guide_view, guide_correction)");
   }
+  if (!(config.guide_correction > 0.0 && config.guide_correction <= 1.0))
+    throw py::value_error("guide_correction must be in (0, 1]");
+  if (config.guide_view.empty() && config.guide_correction != 1.0)
+    throw py::value_error("guide_correction needs guide_view");
   if (config.episode.max_steps < 1) throw py::value_error("max_steps must be at least 1");
   if (config.episode.mpc_rate_hz < 2.5) throw py::value_error("mpc_rate_hz must be at least 2.5");
   return config;
@@ -59,15 +70,16 @@ class PyPolicy {
   explicit PyPolicy(const std::string& name_or_path) : path_(PolicyPath(name_or_path)) {
     auto loaded = learn::Policy::Load(path_);
     if (!loaded.ok()) Raise(loaded.status());
-    if (loaded.value()->guided()) {
-      // Its action corrects a guide's, and the Python envs run no guide (docs/python.md).
-      Raise(Status::Error(path_ + ": a guided policy (observation version 4) walks only with its guide: use "
-                                  "`carrot run --planner policy --policy` or `carrot evaluate`"));
-    }
     policy_ = std::move(loaded.value());
   }
   py::array_t<double> Act(const py::dict& observation, bool deterministic) {
     const Observation obs = ObservationFrom(observation);
+    if (policy_->guided() && obs.scalars[kGuideDistance] == 0.0 && obs.scalars[kGuideDirection] == 0.0) {
+      // Its action corrects the guide's, which an env without a guide leaves at 0 (docs/python.md).
+      Raise(Status::Error(path_ + ": a guided policy acts on observations of an env with its guide; this one carries "
+                                  "no guide action: make the env with guide_view='" + policy_->guide_view() +
+                                  "', guide_correction=" + std::to_string(policy_->guide_correction())));
+    }
     SubgoalAction action;
     {
       py::gil_scoped_release release;
@@ -79,6 +91,9 @@ class PyPolicy {
     return out;
   }
   void Seed(uint64_t seed) { policy_->Seed(seed); }
+  bool guided() const { return policy_->guided(); }
+  std::string guide_view() const { return policy_->guided() ? policy_->guide_view() : std::string(); }
+  double guide_correction() const { return policy_->guide_correction(); }
   const std::string& metadata() const { return policy_->metadata(); }
   const std::string& path() const { return path_; }
 
@@ -128,6 +143,8 @@ std::vector<std::string> YamlTexts(const std::vector<Scenario>& scenarios) {
 std::string Run(const std::string& planner, const py::object& suite, int trials, uint64_t seed, const std::string& walker,
                 const std::string& policy, bool stochastic, int threads, const py::dict& options) {
   const EnvConfig config = ConfigFrom(suite, walker, options);
+  if (!config.guide_view.empty())
+    throw py::value_error("run: guide_view is an env option; a guided policy's planner runs its own guide");
   RunRequest request;
   request.planner = planner;
   request.walker = walker;
@@ -236,6 +253,9 @@ PYBIND11_MODULE(_carrot, m) {
       .def("act", &PyPolicy::Act, py::arg("observation"), py::arg("deterministic") = true)
       .def("seed", &PyPolicy::Seed, py::arg("seed"))
       .def_property_readonly("metadata_json", &PyPolicy::metadata)
+      .def_property_readonly("guided", &PyPolicy::guided)
+      .def_property_readonly("guide_view", &PyPolicy::guide_view)
+      .def_property_readonly("guide_correction", &PyPolicy::guide_correction)
       .def_property_readonly("path", &PyPolicy::path);
 
   m.def("normalise_scalars", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& scalars) {

@@ -102,7 +102,9 @@ class NavigationEnv:
     walker: "lip" (embedded LIP simulator) or "mujoco" (full-body biped).
     Each episode draws a scenario uniformly; reset(options={"scenario": i or name}) picks one.
     options: max_steps, mpc_rate_hz, goal_tolerance, velocity_noise, push_probability, push_magnitude,
-    reward ("normalised", "paper-literal" or "near-barrier", docs/reward.md).
+    reward ("normalised", "paper-literal" or "near-barrier", docs/reward.md), guide_view ("local" or
+    "memory": a guide plans at every step, its action fills scalars 17-18 and an action is walked as
+    a correction of it, docs/mdp.md) and guide_correction (the correction's share, default 1).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 2.5}
@@ -201,6 +203,11 @@ class Policy:
         self._policy = _carrot.Policy(str(name_or_path))
         self.path = self._policy.path
         self.metadata = json.loads(self._policy.metadata_json or "{}")
+        # A guided (observation version 4) policy's action corrects its guide's: act on
+        # observations of an env made with guide_view=policy.guide_view (docs/python.md).
+        self.guided = self._policy.guided
+        self.guide_view = self._policy.guide_view or None
+        self.guide_correction = self._policy.guide_correction
 
     def act(self, observation, deterministic=True):
         return self._policy.act(observation, deterministic)

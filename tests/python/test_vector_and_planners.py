@@ -1,9 +1,14 @@
 """carrot.VectorEnv autoreset, and planners and policies driven from Python against carrot run."""
+import os
 import unittest
 
 import numpy as np
 
 import carrot
+
+# A committed guided (observation version 4) policy whose guide remembers (docs/training.md).
+GUIDED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "policies", "experiments",
+                      "guided-memory-gamma097-seed1", "policy.pt")
 
 
 class VectorEnvAutoreset(unittest.TestCase):
@@ -52,9 +57,9 @@ class VectorEnvAutoreset(unittest.TestCase):
             env.step(np.zeros((3, 2)))
 
 
-def python_episode(planner_or_policy, scenario, max_steps=150):
+def python_episode(planner_or_policy, scenario, max_steps=150, **env_options):
     """One episode driven from Python; returns (outcome, steps, reward)."""
-    env = carrot.NavigationEnv(suite="train", seed=0, max_steps=max_steps)
+    env = carrot.NavigationEnv(suite="train", seed=0, max_steps=max_steps, **env_options)
     obs, _ = env.reset(options={"scenario": scenario})
     total = 0.0
     while True:
@@ -100,6 +105,40 @@ class PlannersAndPolicies(unittest.TestCase):
         self.assertGreater(len(set(sampled)), 1)
         with self.assertRaisesRegex(ValueError, "nowhere.pt"):
             carrot.load_policy("nowhere.pt")
+
+    def test_a_guided_policy_acts_in_an_env_with_its_guide_as_its_planner_walks(self):
+        policy = carrot.load_policy(GUIDED)
+        self.assertTrue(policy.guided)
+        self.assertEqual((policy.guide_view, policy.guide_correction), ("memory", 1.0))
+        self.assertFalse(carrot.load_policy("sac-demo").guided)
+        self.assertIsNone(carrot.load_policy("sac-demo").guide_view)
+        # train-40: the remembering guide and the whole-map expert disagree there, so the
+        # correction matters. The env's guide and the planner's own are reset with the same
+        # episode seed, so the two walks are the same step for step.
+        walked = python_episode(policy, "train-40", guide_view="memory")
+        planned = python_episode(carrot.make_planner("policy", policy=GUIDED), "train-40")
+        self.assertEqual(walked[:2], planned[:2])
+        self.assertAlmostEqual(walked[2], planned[2], places=9)
+        self.assertEqual(walked[0], "success")
+        # A guided env puts its guide's action into scalars 17-18, in every env of a VectorEnv too.
+        env = carrot.NavigationEnv(suite="train", seed=0, guide_view="local")
+        obs, _ = env.reset(options={"scenario": "train-40"})
+        self.assertGreater(obs["scalars"][carrot.SCALAR_NAMES.index("d_c_guide")], 0.0)
+        vector = carrot.VectorEnv(2, suite="train", seed=0, guide_view="memory")
+        obs, _ = vector.reset(seed=1)
+        self.assertTrue(np.all(obs["scalars"][:, 17] > 0.0))
+        # Without its guide the observation carries no guide action: refused, naming the option.
+        plain_obs, _ = carrot.NavigationEnv(suite="train", seed=0).reset()
+        with self.assertRaisesRegex(ValueError, "guide_view='memory'"):
+            policy.act(plain_obs)
+        with self.assertRaisesRegex(ValueError, "guide_view must be local or memory"):
+            carrot.NavigationEnv(suite="train", guide_view="global")
+        with self.assertRaisesRegex(ValueError, "guide_correction needs guide_view"):
+            carrot.NavigationEnv(suite="train", guide_correction=0.5)
+        with self.assertRaisesRegex(ValueError, "guide_correction must be in"):
+            carrot.NavigationEnv(suite="train", guide_view="local", guide_correction=0.0)
+        with self.assertRaisesRegex(ValueError, "runs its own guide"):
+            carrot.run("policy", suite=carrot.load_suite("train")[:1], policy=GUIDED, guide_view="memory")
 
     def test_evaluate_summarises_each_method_and_suite(self):
         few = carrot.load_suite("train")[10:13]
