@@ -25,7 +25,7 @@ struct EnvConfig {
   StackOptions stack;
   EpisodeParams episode;
   RewardParams reward;
-  // A guide (observation version 4, docs/mdp.md): local or memory runs one in every env, as a
+  // A guide (observation version 4, docs/mdp.md): local, memory or seen runs one in every env, as a
   // guided training does; empty: none. Actions are then corrections of its action over
   // guide_correction of the half range.
   std::string guide_view;

@@ -39,7 +39,7 @@ EnvConfig ConfigFrom(const py::object& source, const std::string& walker, const 
     } else if (key == "guide_view") {
       config.guide_view = value.is_none() ? std::string() : value.cast<std::string>();
       if (!config.guide_view.empty() && !IsGuideView(config.guide_view))
-        throw py::value_error("guide_view must be local or memory (or None), is '" + config.guide_view + "'");
+        throw py::value_error("guide_view must be " + GuideViewList() + " (or None), is '" + config.guide_view + "'");
     } else if (key == "guide_correction") {
       config.guide_correction = value.cast<double>();
     } else

@@ -102,8 +102,8 @@ class NavigationEnv:
     walker: "lip" (embedded LIP simulator) or "mujoco" (full-body biped).
     Each episode draws a scenario uniformly; reset(options={"scenario": i or name}) picks one.
     options: max_steps, mpc_rate_hz, goal_tolerance, velocity_noise, push_probability, push_magnitude,
-    reward ("normalised", "paper-literal" or "near-barrier", docs/reward.md), guide_view ("local" or
-    "memory": a guide plans at every step, its action fills scalars 17-18 and an action is walked as
+    reward ("normalised", "paper-literal" or "near-barrier", docs/reward.md), guide_view ("local", "memory"
+    or "seen": a guide plans at every step, its action fills scalars 17-18 and an action is walked as
     a correction of it, docs/mdp.md) and guide_correction (the correction's share, default 1).
     """
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -182,7 +184,7 @@ Scenario NearAndFar() {
 TEST(RrtExpert, TheMemoryAndLocalViewsPlanOnlyOnWhatTheLocalMapHasShown) {
   const Scenario scenario = NearAndFar();
   const LocalMap map;
-  for (const std::string view : {"global", "memory", "local"}) {
+  for (const std::string view : {"global", "memory", "local", "seen"}) {
     RrtParams params;
     params.view = view;
     RrtExpertPlanner expert(params);
@@ -205,8 +207,8 @@ TEST(RrtExpert, TheMemoryAndLocalViewsPlanOnlyOnWhatTheLocalMapHasShown) {
     } else {
       EXPECT_GE(expert.stats().view_replans, 1) << view;
       // Near the goal the window (1.5 m behind) no longer holds the far disc, which ends 9.8 m
-      // along: memory keeps both, local neither.
-      EXPECT_EQ(expert.known_map().obstacles.size(), view == "memory" ? 2u : 0u) << view;
+      // along: memory and seen keep both (a disc is known whole), local neither.
+      EXPECT_EQ(expert.known_map().obstacles.size(), view == "local" ? 0u : 2u) << view;
     }
   }
 }
@@ -263,6 +265,52 @@ TEST(RrtExpert, TheLocalViewKnowsOnlyThePartOfAWallInItsWindow) {
   }
 }
 
+// The seen view keeps of a wall what its windows have shown: the union of the cuts, which grows
+// as the robot moves and never shrinks, between local (this window's cut) and memory (whole).
+TEST(RrtExpert, TheSeenViewKeepsThePartsOfAWallItsWindowsHaveShown) {
+  Scenario scenario;
+  scenario.name = "long-wall";
+  scenario.goal = {8.0, 0.0};
+  scenario.obstacles.push_back(Obstacle::MakePolygon({{{3.0, -5.0}, {3.3, -5.0}, {3.3, 5.0}, {3.0, 5.0}}}).value());
+  const LocalMap map;
+  const auto extent = [](const RrtExpertPlanner& expert) {  // (lowest y, highest y) of what it knows
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const Obstacle& o : expert.known_map().obstacles) {
+      for (const Eigen::Vector2d& v : o.polygon().vertices) {
+        low = std::min(low, v.y());
+        high = std::max(high, v.y());
+      }
+    }
+    return std::pair<double, double>(low, high);
+  };
+  std::map<std::string, std::vector<std::pair<double, double>>> seen_extents;
+  for (const std::string view : {"local", "seen", "memory"}) {
+    RrtParams params;
+    params.view = view;
+    RrtExpertPlanner expert(params);
+    expert.Reset(scenario, 3);
+    // At the origin the window spans y in [-3, 3]; then the robot stands at y = 1.5 and y = -1.
+    for (const double y : {0.0, 1.5, -1.0}) {
+      PlannerObservation observation = AtOrigin(scenario, map);
+      observation.walker = RestingState({0.0, y}, 0.0);
+      observation.step = y == 0.0 ? 0 : 1;
+      expert.Plan(observation);
+      ASSERT_FALSE(expert.known_map().obstacles.empty()) << view;
+      seen_extents[view].push_back(extent(expert));
+    }
+  }
+  const auto near = [](std::pair<double, double> a, double low, double high) {
+    return std::abs(a.first - low) < 1e-6 && std::abs(a.second - high) < 1e-6;
+  };
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(near(seen_extents["memory"][i], -5.0, 5.0)) << i;
+  EXPECT_TRUE(near(seen_extents["local"][0], -3.0, 3.0));
+  EXPECT_TRUE(near(seen_extents["local"][1], -1.5, 4.5));
+  EXPECT_TRUE(near(seen_extents["local"][2], -4.0, 2.0));
+  EXPECT_TRUE(near(seen_extents["seen"][0], -3.0, 3.0));
+  EXPECT_TRUE(near(seen_extents["seen"][1], -3.0, 4.5));
+  EXPECT_TRUE(near(seen_extents["seen"][2], -4.0, 4.5));
+}
+
 TEST(RrtExpert, TheGuideOfAGuidedPolicyIsTheExpertWithTheLocalView) {
   SubgoalParams subgoal;
   subgoal.max_distance = 2.5;
@@ -275,7 +323,8 @@ TEST(RrtExpert, TheGuideOfAGuidedPolicyIsTheExpertWithTheLocalView) {
   EXPECT_EQ(GuideRrtParams(subgoal, "memory").view, "memory");
   EXPECT_TRUE(ValidateRrtParams(GuideRrtParams(subgoal, "memory")).ok());
   EXPECT_THROW(GuideRrtParams(subgoal, "global"), std::invalid_argument);
-  EXPECT_EQ(GuideViewNames(), (std::vector<std::string>{"local", "memory"}));
+  EXPECT_EQ(GuideRrtParams(subgoal, "seen").view, "seen");
+  EXPECT_EQ(GuideViewNames(), (std::vector<std::string>{"local", "memory", "seen"}));
 }
 
 TEST(RrtExpert, AnUnknownViewIsRefusedWithTheNamesThereAre) {
@@ -283,7 +332,7 @@ TEST(RrtExpert, AnUnknownViewIsRefusedWithTheNamesThereAre) {
   params.view = "oracle";
   const Status status = ValidateRrtParams(params);
   ASSERT_FALSE(status.ok());
-  EXPECT_NE(status.message().find("unknown RRT view 'oracle' (available: global, memory, local)"), std::string::npos);
+  EXPECT_NE(status.message().find("unknown RRT view 'oracle' (available: global, memory, local, seen)"), std::string::npos);
   // Constructing an expert with it is a programmer error (the CLI and MakeStack validate first).
   EXPECT_THROW(RrtExpertPlanner{params}, std::invalid_argument);
   EXPECT_FALSE(ParseRrtView("oracle").ok());

@@ -131,7 +131,7 @@ class PlannersAndPolicies(unittest.TestCase):
         plain_obs, _ = carrot.NavigationEnv(suite="train", seed=0).reset()
         with self.assertRaisesRegex(ValueError, "guide_view='memory'"):
             policy.act(plain_obs)
-        with self.assertRaisesRegex(ValueError, "guide_view must be local or memory"):
+        with self.assertRaisesRegex(ValueError, "guide_view must be local, memory or seen"):
             carrot.NavigationEnv(suite="train", guide_view="global")
         with self.assertRaisesRegex(ValueError, "guide_correction needs guide_view"):
             carrot.NavigationEnv(suite="train", guide_correction=0.5)

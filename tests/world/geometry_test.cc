@@ -458,5 +458,28 @@ TEST(PolygonTest, IntersectionCutsAWallToTheWindow) {
   EXPECT_TRUE(IntersectPolygons(far, window).empty());
 }
 
+// What the seen view (planners/rrt_expert.h) keeps of a polygon: the union of its cuts.
+TEST(Geometry, UnitePolygonsMergesOverlapsKeepsDisjointPartsAndFillsHoles) {
+  const auto square = [](double x, double y, double side) {
+    return Polygon{{{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}}};
+  };
+  // Two 2 x 2 squares overlapping by 1 x 2: one part of area 6.
+  const std::vector<Polygon> merged = UnitePolygons({square(0, 0, 2)}, {square(1, 0, 2)});
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_NEAR(SignedArea(merged[0].vertices), 6.0, 1e-6);
+  EXPECT_TRUE(Obstacle::MakePolygon(merged[0]).ok());
+  // Apart, they stay two parts; from nothing, the union is the new part.
+  EXPECT_EQ(UnitePolygons({square(0, 0, 1)}, {square(5, 5, 1)}).size(), 2u);
+  const std::vector<Polygon> first = UnitePolygons({}, {square(0, 0, 1)});
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_NEAR(SignedArea(first[0].vertices), 1.0, 1e-9);
+  // A ring of four bars around a 1 x 1 hole: one part, the hole filled (area 9, not 8).
+  const std::vector<Polygon> ring =
+      UnitePolygons({}, {Polygon{{{0, 0}, {3, 0}, {3, 1}, {0, 1}}}, Polygon{{{0, 2}, {3, 2}, {3, 3}, {0, 3}}},
+                         Polygon{{{0, 0}, {1, 0}, {1, 3}, {0, 3}}}, Polygon{{{2, 0}, {3, 0}, {3, 3}, {2, 3}}}});
+  ASSERT_EQ(ring.size(), 1u);
+  EXPECT_NEAR(SignedArea(ring[0].vertices), 9.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace carrot

@@ -38,7 +38,8 @@ void AddRrtOptions(CLI::App& command, RrtParams* rrt) {
   command
       .add_option("--rrt-view", rrt->view,
                   "what the expert plans on: global (the whole map, default), memory (every obstacle its local map has "
-                  "shown so far) or local (what its local map shows now); docs/mdp.md")
+                  "shown so far, whole), local (what its local map shows now) or seen (what its local map has shown of each "
+                  "obstacle so far); docs/mdp.md")
       ->check(CLI::IsMember(RrtViewNames()));
 }
 

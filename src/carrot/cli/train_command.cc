@@ -106,8 +106,9 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
                       "its guide spans (default 1: any action)")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--guide-view", o->sac.network.guide_view,
-                      "observation version 4: what the guide knows, local (default: the policy's window now) or "
-                      "memory (every obstacle the window has shown this episode)")
+                      "observation version 4: what the guide knows, local (default: the policy's window now), "
+                      "memory (every obstacle the window has shown this episode, whole) or seen (what the window "
+                      "has shown of each)")
       ->check(CLI::IsMember(GuideViewNames()));
   AddRewardOption(*command, &o->reward.variant, "reward of the env; --demos must be collected with the same");
   command->add_flag("--quiet", o->quiet, "no progress lines");

@@ -70,7 +70,7 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   if (options.greedy_steps < 1) return Status::Error("collect: --greedy-steps must be at least 1");
   const bool guided = !options.guide_view.empty();
   if (guided && !IsGuideView(options.guide_view))
-    return Status::Error("collect: --guide-view must be local or memory, is '" + options.guide_view + "'");
+    return Status::Error("collect: --guide-view must be " + GuideViewList() + ", is '" + options.guide_view + "'");
   const double share = options.guide_correction;
   if (!(share > 0.0 && share <= 1.0)) return Status::Error("collect: --guide-correction must be in (0, 1]");
   if (!guided && share != 1.0) return Status::Error("collect: --guide-correction needs --guide-view");

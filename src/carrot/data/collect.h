@@ -32,7 +32,7 @@ struct CollectOptions {
   double greedy_chance = 0.0;
   int greedy_steps = 20;
   // Guided demonstrations, for a guided (observation version 4) SAC+demo: a guide with this view
-  // (local or memory; empty: none) plans at every step start as in a guided training
+  // (local, memory or seen; empty: none) plans at every step start as in a guided training
   // (NavigationEnv::SetGuide), its action fills the observation's guide scalars, and the expert's
   // action is recorded as the correction of the guide's that walks it (GuideCorrection, over
   // guide_correction of the half range). A correction the range cannot reach is clipped, and the

@@ -58,7 +58,9 @@ Eigen::Vector2d ToPoint(const ob::State* state) {
 
 }  // namespace
 
-std::vector<std::string> GuideViewNames() { return {"local", "memory"}; }
+std::vector<std::string> GuideViewNames() { return {"local", "memory", "seen"}; }
+
+std::string GuideViewList() { return "local, memory or seen"; }
 
 bool IsGuideView(const std::string& view) {
   const auto views = GuideViewNames();
@@ -67,7 +69,7 @@ bool IsGuideView(const std::string& view) {
 
 RrtParams GuideRrtParams(const SubgoalParams& subgoal, const std::string& view) {
   if (!IsGuideView(view))
-    throw std::invalid_argument("a guide's view must be local or memory, is '" + view + "'");
+    throw std::invalid_argument("a guide's view must be " + GuideViewList() + ", is '" + view + "'");
   RrtParams params;
   params.view = view;
   params.subgoal = subgoal;
@@ -78,7 +80,7 @@ std::vector<std::string> RrtAlgorithmNames() { return {"rrt", "rrtstar", "rrtcon
 namespace {
 // Every view with its name, in the order the help and errors list them.
 constexpr std::pair<const char*, RrtView> kViews[] = {
-    {"global", RrtView::kGlobal}, {"memory", RrtView::kMemory}, {"local", RrtView::kLocal}};
+    {"global", RrtView::kGlobal}, {"memory", RrtView::kMemory}, {"local", RrtView::kLocal}, {"seen", RrtView::kSeen}};
 }  // namespace
 
 std::vector<std::string> RrtViewNames() {
@@ -236,6 +238,7 @@ void RrtExpertPlanner::Reset(const Scenario& scenario, uint64_t seed) {
   scenario_ = scenario;
   known_ = scenario;
   known_ids_.assign(scenario.obstacles.size(), 0);
+  seen_parts_.assign(scenario.obstacles.size(), {});
   if (view_ != RrtView::kGlobal) known_.obstacles.clear();
   seed_ = seed;
   path_.clear();
@@ -282,33 +285,56 @@ bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from, double extra_inflatio
 
 bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const OccupancyGridParams& grid) {
   if (view_ == RrtView::kGlobal) return false;
+  const bool remembers = view_ == RrtView::kMemory || view_ == RrtView::kSeen;
   bool changed = false;
+  std::vector<char> in_window(scenario_.obstacles.size(), 0);
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
-    if (known_ids_[i] && view_ == RrtView::kMemory) continue;  // memory only grows
-    const char seen = ObstacleInMap(scenario_.obstacles[i], walker.com.position, walker.heading, grid) ? 1 : 0;
-    if (seen != known_ids_[i]) {
-      known_ids_[i] = seen;
+    in_window[i] = ObstacleInMap(scenario_.obstacles[i], walker.com.position, walker.heading, grid) ? 1 : 0;
+    if (known_ids_[i] && remembers) continue;  // memory only grows
+    if (in_window[i] != known_ids_[i]) {
+      known_ids_[i] = in_window[i];
       changed = true;
     }
   }
-  if (changed || view_ == RrtView::kLocal) {
-    // The local view cuts each polygon to the window (its corners in the world frame, counter-
-    // clockwise); the parts move with the robot, so they are rebuilt every step.
-    const Eigen::Rotation2Dd to_world(walker.heading);
-    Polygon window;
-    for (const Eigen::Vector2d& corner : {Eigen::Vector2d(grid.ahead, grid.side), Eigen::Vector2d(-grid.behind, grid.side),
-                                         Eigen::Vector2d(-grid.behind, -grid.side), Eigen::Vector2d(grid.ahead, -grid.side)}) {
-      window.vertices.push_back(walker.com.position + to_world * corner);
+  // The window's corners in the world frame, counter-clockwise.
+  const Eigen::Rotation2Dd to_world(walker.heading);
+  Polygon window;
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(grid.ahead, grid.side), Eigen::Vector2d(-grid.behind, grid.side),
+                                       Eigen::Vector2d(-grid.behind, -grid.side), Eigen::Vector2d(grid.ahead, -grid.side)}) {
+    window.vertices.push_back(walker.com.position + to_world * corner);
+  }
+  bool grew = false;  // view seen: a polygon's seen part grew
+  if (view_ == RrtView::kSeen) {
+    for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+      const Obstacle& obstacle = scenario_.obstacles[i];
+      if (!in_window[i] || obstacle.type() != ShapeType::kPolygon) continue;
+      std::vector<Polygon> cut = IntersectPolygons(obstacle.polygon(), window);
+      std::vector<Polygon> united = UnitePolygons(seen_parts_[i], cut);
+      // A union Boost.Geometry could not make valid (near-degenerate overlaps) keeps the cuts
+      // beside the old parts instead: the same area, in more pieces.
+      const bool valid = std::all_of(united.begin(), united.end(), [](const Polygon& p) { return Obstacle::MakePolygon(p).ok(); });
+      if (!valid) {
+        united = seen_parts_[i];
+        united.insert(united.end(), cut.begin(), cut.end());
+      }
+      seen_parts_[i] = std::move(united);
+      grew = true;
     }
+  }
+  if (changed || grew || view_ == RrtView::kLocal) {
+    // The local view cuts each polygon to the window, and its parts move with the robot, so they
+    // are rebuilt every step; the seen view plans on the parts seen so far.
     known_.obstacles.clear();
     for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
       if (!known_ids_[i]) continue;
       const Obstacle& obstacle = scenario_.obstacles[i];
-      if (view_ != RrtView::kLocal || obstacle.type() != ShapeType::kPolygon) {
+      if (view_ == RrtView::kMemory || obstacle.type() != ShapeType::kPolygon) {
         known_.obstacles.push_back(obstacle);
         continue;
       }
-      for (const Polygon& part : IntersectPolygons(obstacle.polygon(), window)) {
+      const std::vector<Polygon> parts =
+          view_ == RrtView::kSeen ? seen_parts_[i] : IntersectPolygons(obstacle.polygon(), window);
+      for (const Polygon& part : parts) {
         auto piece = Obstacle::MakePolygon(part);
         if (piece.ok()) known_.obstacles.push_back(std::move(piece).value());  // slivers are left out
       }
@@ -366,7 +392,8 @@ SubgoalCommand RrtExpertPlanner::Plan(const PlannerObservation& observation) {
   // The line of sight to a subgoal, and to the rest of the path, must keep this from obstacles.
   const double clearance = params_.robot_radius + params_.line_of_sight_margin;
   const bool map_changed = UpdateKnownMap(walker, observation.grid);
-  if (!path_.empty() && (map_changed || (view_ == RrtView::kLocal && !RestOfPathClear(position, clearance)))) {
+  const bool parts_move = view_ == RrtView::kLocal || view_ == RrtView::kSeen;
+  if (!path_.empty() && (map_changed || (parts_move && !RestOfPathClear(position, clearance)))) {
     // A plan on a map that has changed: plan again on what is known now (keep the old path if
     // that finds none).
     if (Replan(position, extra)) ++stats_.view_replans;

@@ -12,12 +12,15 @@
 // overlapped the robot's local map (SPEC 3's 6 x 6 m window around the pose it observes) at some
 // step of the episode so far, each known whole once any part of it was in the window; `local`,
 // what the window shows at this step: polygons cut to the window, circles and ellipses (at most
-// 2.2 m across in the embedded suites) whole. With `memory` and `local` it replans whenever the
-// set of known obstacles changes, and with `local` also when the rest of its path comes closer
-// than r_robot + line_of_sight_margin to what is known now (those replans are not limited by
-// max_replans); the line-of-sight check of the subgoal looks only at known obstacles. The policy
-// sees the same window as a grid, without memory; so `local` is about the policy's information,
-// `memory` a robot that maps whole shapes.
+// 2.2 m across in the embedded suites) whole; `seen`, what the window has shown at some step so
+// far: each polygon as the union of its cuts to every window it overlapped (Boost.Geometry),
+// circles and ellipses whole, as a robot that maps what it sees would know them. With `memory`,
+// `local` and `seen` it replans whenever the set of known obstacles changes, and with `local` and
+// `seen` also when the rest of its path comes closer than r_robot + line_of_sight_margin to what
+// is known now (those replans are not limited by max_replans); the line-of-sight check of the
+// subgoal looks only at known obstacles. The policy sees the same window as a grid, without
+// memory; so `local` is about the policy's information, `seen` a robot that maps what it sees,
+// `memory` one that maps whole shapes.
 //
 // Reproducibility: every random number OMPL's planner uses comes from a sampler seeded from
 // (episode seed, replan count); the planner is stopped by an iteration budget rather than a
@@ -50,17 +53,20 @@ struct RrtParams {
   int stall_steps = 10;              // replan when the path progress grew < stall_progress ...
   double stall_progress = 0.3;       // ... m over this many steps
   int max_replans = 30;              // per episode; past it the expert keeps its last path
-  std::string view = "global";       // global | memory | local (above)
+  std::string view = "global";       // global | memory | local | seen (above)
   SubgoalParams subgoal;
 };
 
 // The guide of a guided (observation version 4) policy: the expert with view `view`, local (the
-// default: it knows what the policy's window shows and no more) or memory (it also keeps every
-// obstacle the window has shown this episode); never global (docs/mdp.md). The other settings
-// are SPEC 9's. An unknown view throws std::invalid_argument.
+// default: it knows what the policy's window shows and no more), memory (it also keeps every
+// obstacle the window has shown this episode, whole) or seen (it keeps what the window has shown
+// of each); never global (docs/mdp.md). The other settings are SPEC 9's. An unknown view throws
+// std::invalid_argument.
 RrtParams GuideRrtParams(const SubgoalParams& subgoal, const std::string& view = "local");
-// The views a guide may have: local and memory.
+// The views a guide may have: local, memory and seen.
 std::vector<std::string> GuideViewNames();
+// Them in words for messages: "local, memory or seen".
+std::string GuideViewList();
 // True when `view` is one of GuideViewNames().
 bool IsGuideView(const std::string& view);
 
@@ -68,7 +74,7 @@ bool IsGuideView(const std::string& view);
 std::vector<std::string> RrtAlgorithmNames();
 std::vector<std::string> RrtViewNames();
 
-enum class RrtView { kGlobal, kMemory, kLocal };
+enum class RrtView { kGlobal, kMemory, kLocal, kSeen };
 // RrtParams::view parsed; an error names the views there are.
 StatusOr<RrtView> ParseRrtView(const std::string& name);
 Status ValidateRrtParams(const RrtParams& params);
@@ -77,7 +83,7 @@ struct RrtStats {
   int plans = 0;           // successful plans this episode
   int failures = 0;        // plans that found no exact path within the budget
   int replans = 0;         // plans after the first
-  int view_replans = 0;    // plans made because the known obstacles changed (view memory, local)
+  int view_replans = 0;    // plans made because the known obstacles changed (views other than global)
   int known_obstacles = 0;  // obstacles the expert knows at its last step
   double plan_ms_total = 0.0;
   double path_length = 0.0;  // of the current path, m
@@ -133,7 +139,8 @@ class RrtExpertPlanner final : public SubgoalPlanner {
   PathPlanner planner_;
   Scenario scenario_;
   Scenario known_;              // scenario_ with only the obstacles the view knows
-  std::vector<char> known_ids_;  // per obstacle of scenario_: known (view memory, local)
+  std::vector<char> known_ids_;  // per obstacle of scenario_: known (views other than global)
+  std::vector<std::vector<Polygon>> seen_parts_;  // per obstacle: what the windows showed (view seen)
   uint64_t seed_ = 0;
   std::vector<Eigen::Vector2d> path_;
   std::vector<double> arc_;     // cumulative arc length at each path vertex

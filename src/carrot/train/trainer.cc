@@ -124,7 +124,7 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
   if (!guided && share != 1.0) return Status::Error("train: --guide-correction needs --observation-version 4");
   const std::string& view = options.sac.network.guide_view;
   if (!IsGuideView(view))
-    return Status::Error("train: --guide-view must be local or memory, is '" + view + "'");
+    return Status::Error("train: --guide-view must be " + GuideViewList() + ", is '" + view + "'");
   if (!guided && view != "local") return Status::Error("train: --guide-view needs --observation-version 4");
   auto scenarios = LoadSuite(options.suite);
   if (!scenarios.ok()) return scenarios.status();

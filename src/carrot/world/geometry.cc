@@ -285,9 +285,10 @@ void Obstacle::ComputeBounds() {
   }
 }
 
-std::vector<Polygon> IntersectPolygons(const Polygon& polygon, const Polygon& window) {
-  bg::model::multi_polygon<BgPolygon> parts;
-  bg::intersection(ToBoost(polygon.vertices), ToBoost(window.vertices), parts);
+namespace {
+using BgMultiPolygon = bg::model::multi_polygon<BgPolygon>;
+
+std::vector<Polygon> OuterRings(const BgMultiPolygon& parts) {
   std::vector<Polygon> result;
   for (const BgPolygon& part : parts) {
     Polygon piece;
@@ -295,6 +296,31 @@ std::vector<Polygon> IntersectPolygons(const Polygon& polygon, const Polygon& wi
     result.push_back(std::move(piece));
   }
   return result;
+}
+
+BgMultiPolygon ToBoost(const std::vector<Polygon>& polygons) {
+  BgMultiPolygon parts;
+  for (const Polygon& polygon : polygons) parts.push_back(ToBoost(polygon.vertices));
+  return parts;
+}
+}  // namespace
+
+std::vector<Polygon> IntersectPolygons(const Polygon& polygon, const Polygon& window) {
+  BgMultiPolygon parts;
+  bg::intersection(ToBoost(polygon.vertices), ToBoost(window.vertices), parts);
+  return OuterRings(parts);
+}
+
+std::vector<Polygon> UnitePolygons(const std::vector<Polygon>& a, const std::vector<Polygon>& b) {
+  // Union the parts of `b` into `a` one at a time: a multi-polygon whose own parts overlap is
+  // not valid input to union_.
+  BgMultiPolygon united = ToBoost(a);
+  for (const Polygon& polygon : b) {
+    BgMultiPolygon next;
+    bg::union_(united, ToBoost(polygon.vertices), next);
+    united = std::move(next);
+  }
+  return OuterRings(united);
 }
 
 }  // namespace carrot
