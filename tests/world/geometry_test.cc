@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -479,6 +481,30 @@ TEST(Geometry, UnitePolygonsMergesOverlapsKeepsDisjointPartsAndFillsHoles) {
                          Polygon{{{0, 0}, {1, 0}, {1, 3}, {0, 3}}}, Polygon{{{2, 0}, {3, 0}, {3, 3}, {2, 3}}}});
   ASSERT_EQ(ring.size(), 1u);
   EXPECT_NEAR(SignedArea(ring[0].vertices), 9.0, 1e-6);
+}
+
+// Found in the first guided training with the seen view: the unions of a wall's cuts by windows
+// moving along it came back with the first vertex repeated (and near-repeated cut points), so
+// every one failed Obstacle::MakePolygon, the parts piled up and a step took 12 ms instead of
+// 0.1. Sixty cuts by a window sliding and turning along a 10 m wall unite into one valid part
+// with a handful of vertices.
+TEST(Geometry, UnitingManyCutsOfAWallStaysOneValidPart) {
+  const Polygon wall{{{-5.0, 2.0}, {5.0, 2.0}, {5.0, 2.3}, {-5.0, 2.3}}};
+  std::vector<Polygon> seen;
+  for (int step = 0; step < 60; ++step) {
+    const double x = -4.0 + 0.13 * step, turn = 0.05 * std::sin(0.7 * step);
+    Polygon window;
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(4.5, 3.0), Eigen::Vector2d(-1.5, 3.0), Eigen::Vector2d(-1.5, -3.0),
+                                     Eigen::Vector2d(4.5, -3.0)}) {
+      window.vertices.push_back(Eigen::Vector2d(x, 0.3) + Eigen::Rotation2Dd(turn) * c);
+    }
+    seen = UnitePolygons(seen, IntersectPolygons(wall, window));
+    ASSERT_EQ(seen.size(), 1u) << step;
+    ASSERT_TRUE(Obstacle::MakePolygon(seen[0]).ok()) << step;
+    EXPECT_LE(seen[0].vertices.size(), 12u) << step;
+  }
+  // The windows reached from x = -5.5 to x = 8.2: the whole wall is seen by the end.
+  EXPECT_NEAR(SignedArea(seen[0].vertices), 10.0 * 0.3, 1e-3);
 }
 
 }  // namespace

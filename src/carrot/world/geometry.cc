@@ -29,6 +29,9 @@ bool Finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfi
 // Minimum polygon area and edge length accepted, to refuse slivers and repeated vertices.
 constexpr double kMinArea = 1e-4;        // m^2
 constexpr double kMinEdgeLength = 1e-4;  // m
+// UnitePolygons' simplification: below the 0.09375 m grid cells by far, above Boost.Geometry's
+// rounding of cut points (about 1e-7 m).
+constexpr double kUnionTolerance = 1e-3;  // m
 
 // Root of F(s) = (n0/(s+r0))^2 + (z1/(s+1))^2 - 1 by bisection (distance to an ellipse).
 double EllipseRoot(double r0, double z0, double z1, double g) {
@@ -288,11 +291,26 @@ void Obstacle::ComputeBounds() {
 namespace {
 using BgMultiPolygon = bg::model::multi_polygon<BgPolygon>;
 
-std::vector<Polygon> OuterRings(const BgMultiPolygon& parts) {
+// Each part's outer ring; with `tolerance` > 0 simplified first (Douglas-Peucker), which drops
+// the near-repeated and near-collinear vertices that a union leaves where cuts met.
+std::vector<Polygon> OuterRings(const BgMultiPolygon& parts, double tolerance = 0.0) {
   std::vector<Polygon> result;
   for (const BgPolygon& part : parts) {
+    BgPolygon::ring_type ring = part.outer();
+    if (tolerance > 0.0) {
+      BgPolygon::ring_type simplified;
+      bg::simplify(ring, simplified, tolerance);
+      ring = std::move(simplified);
+    }
     Polygon piece;
-    for (const BgPoint& p : part.outer()) piece.vertices.emplace_back(p.x(), p.y());
+    for (const BgPoint& p : ring) {
+      const Eigen::Vector2d v(p.x(), p.y());
+      // Simplified rings come back closed (the first point repeated) whatever the ring type.
+      if (tolerance > 0.0 && !piece.vertices.empty() && (v - piece.vertices.back()).norm() < kMinEdgeLength) continue;
+      piece.vertices.push_back(v);
+    }
+    if (tolerance > 0.0 && piece.vertices.size() > 1 && (piece.vertices.back() - piece.vertices.front()).norm() < kMinEdgeLength)
+      piece.vertices.pop_back();
     result.push_back(std::move(piece));
   }
   return result;
@@ -320,7 +338,7 @@ std::vector<Polygon> UnitePolygons(const std::vector<Polygon>& a, const std::vec
     bg::union_(united, ToBoost(polygon.vertices), next);
     united = std::move(next);
   }
-  return OuterRings(united);
+  return OuterRings(united, kUnionTolerance);
 }
 
 }  // namespace carrot
