@@ -376,7 +376,7 @@ TEST(PolicyFile, EachObservationVersionReadsOnlyItsScalars) {
 // action, corrected by the policy's action on the observation that carries it.
 TEST(PolicyFile, AGuidedPolicyPlannerCorrectsItsGuideAsTheTrainingEnvDoes) {
   std::map<std::string, std::vector<double>> directions;  // walked in evaluation, per guide view
-  for (const std::string view : {"local", "memory"}) {
+  for (const std::string view : {"local", "memory", "seen"}) {
     SCOPED_TRACE(view);
     learn::SacConfig config;
     config.network.scalar_inputs = ObservationScalarCount(4);
