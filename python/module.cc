@@ -37,10 +37,13 @@ EnvConfig ConfigFrom(const py::object& source, const std::string& walker, const 
       if (!variant) throw py::value_error("reward '" + name + "' is not a variant (" + RewardVariantList() + ")");
       config.reward.variant = *variant;
     } else if (key == "guide_view") {
+      if (!value.is_none() && !py::isinstance<py::str>(value)) throw py::type_error("guide_view must be a string or None");
       config.guide_view = value.is_none() ? std::string() : value.cast<std::string>();
       if (!config.guide_view.empty() && !IsGuideView(config.guide_view))
         throw py::value_error("guide_view must be " + GuideViewList() + " (or None), is '" + config.guide_view + "'");
     } else if (key == "guide_correction") {
+      if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
+        throw py::type_error("guide_correction must be a number");
       config.guide_correction = value.cast<double>();
     } else
       throw py::type_error("unknown option '" + key +
@@ -142,9 +145,9 @@ std::vector<std::string> YamlTexts(const std::vector<Scenario>& scenarios) {
 
 std::string Run(const std::string& planner, const py::object& suite, int trials, uint64_t seed, const std::string& walker,
                 const std::string& policy, bool stochastic, int threads, const py::dict& options) {
+  if (options.contains("guide_view") || options.contains("guide_correction"))
+    throw py::value_error("run: guide_view and guide_correction are env options; a guided policy's planner runs its own guide");
   const EnvConfig config = ConfigFrom(suite, walker, options);
-  if (!config.guide_view.empty())
-    throw py::value_error("run: guide_view is an env option; a guided policy's planner runs its own guide");
   RunRequest request;
   request.planner = planner;
   request.walker = walker;

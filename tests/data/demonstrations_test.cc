@@ -453,6 +453,17 @@ TEST(Demonstrations, AGuidedCollectionRecordsCorrectionsThatWalkTheExpertsAction
   ASSERT_TRUE(WriteDemonstrations(file, guided).ok());
   EXPECT_TRUE(CheckDemoGuide(ReadDemonstrations(file).value(), file, "memory", 1.0).ok());
 
+  // A share other than 1 is kept exactly, and a run with another share is told the whole command.
+  options.transitions = 5;
+  options.guide_correction = 0.1000004;
+  const DemoDataset narrow = CollectDemonstrations(suite, options, &stats).value();
+  EXPECT_TRUE(CheckDemoGuide(narrow, file, "memory", 0.1000004).ok());
+  const Status other_share = CheckDemoGuide(narrow, file, "memory", 0.5);
+  ASSERT_FALSE(other_share.ok());
+  EXPECT_NE(other_share.message().find("carrot collect --guide-view memory --guide-correction 0.5"), std::string::npos)
+      << other_share.message();
+  options.guide_correction = 1.0;
+
   options.guide_view = "global";  // a guide never plans on the whole map
   EXPECT_FALSE(CollectDemonstrations(suite, options, &stats).ok());
   options.guide_view.clear();

@@ -427,6 +427,7 @@ TEST(PolicyFile, AGuidedPolicyPlannerCorrectsItsGuideAsTheTrainingEnvDoes) {
   }
   // The view reaches the evaluation planner's guide: on this scenario the two guides walk apart.
   EXPECT_NE(directions["local"], directions["memory"]);
+  EXPECT_NE(directions["local"], directions["seen"]);
 }
 
 // Every encoder layout trains a network of every observation version on the full-width batch:

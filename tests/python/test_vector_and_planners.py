@@ -137,8 +137,11 @@ class PlannersAndPolicies(unittest.TestCase):
             carrot.NavigationEnv(suite="train", guide_correction=0.5)
         with self.assertRaisesRegex(ValueError, "guide_correction must be in"):
             carrot.NavigationEnv(suite="train", guide_view="local", guide_correction=0.0)
-        with self.assertRaisesRegex(ValueError, "runs its own guide"):
-            carrot.run("policy", suite=carrot.load_suite("train")[:1], policy=GUIDED, guide_view="memory")
+        with self.assertRaisesRegex(TypeError, "guide_correction must be a number"):
+            carrot.NavigationEnv(suite="train", guide_view="local", guide_correction="half")
+        for option in ({"guide_view": "memory"}, {"guide_correction": 0.5}):
+            with self.assertRaisesRegex(ValueError, "runs its own guide"):
+                carrot.run("policy", suite=carrot.load_suite("train")[:1], policy=GUIDED, **option)
 
     def test_evaluate_summarises_each_method_and_suite(self):
         few = carrot.load_suite("train")[10:13]

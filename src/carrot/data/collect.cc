@@ -151,7 +151,9 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   a["greedy_steps"] = std::to_string(options.greedy_steps);
   if (guided) {
     a["guide_view"] = options.guide_view;
-    a["guide_correction"] = Number(share);
+    char exact[32];
+    std::snprintf(exact, sizeof(exact), "%.17g", share);  // read back and compared by CheckDemoGuide
+    a["guide_correction"] = exact;
     a["clipped_corrections"] = std::to_string(stats->clipped_corrections);
   }
   a["walker"] = "lip";

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -407,9 +408,11 @@ Status CheckDemoGuide(const DemoDataset& dataset, const std::filesystem::path& p
     if (text.empty() || *end != '\0') {
       return Status::Error(path.string() + ": attribute 'guide_correction' is '" + text + "', not a number");
     }
-    if (std::abs(demo_share - share) <= 1e-6 * share) return Status::Ok();
+    if (std::abs(demo_share - share) <= 1e-9 * share) return Status::Ok();
+    char run_share[32];
+    std::snprintf(run_share, sizeof(run_share), "%.17g", share);
     return Status::Error(path.string() + ": its actions correct the guide over " + text + " of the half range and this run's over " +
-                         std::to_string(share) + ": collect them again with carrot collect --guide-correction " + std::to_string(share));
+                         run_share + ": collect them again with carrot collect --guide-view " + view + " --guide-correction " + run_share);
   }
   if (demo_view.empty()) {
     return Status::Error(path.string() + ": collected without a guide, so its actions are not corrections of this run's guide (view " +

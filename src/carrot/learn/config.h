@@ -27,8 +27,9 @@ struct NetworkConfig {
   // Observation version 4 only: the share of the half action range (1.5 m, pi/4) that the
   // policy's correction of its guide's action spans (GuidedAction); 1 lets it command any action.
   double guide_correction = 1.0;
-  // Observation version 4 only: what the guide knows of the map, "local" (the policy's window now)
-  // or "memory" (every obstacle the window has shown this episode); GuideRrtParams.
+  // Observation version 4 only: what the guide knows of the map, "local" (the policy's window now),
+  // "memory" (every obstacle the window has shown this episode, whole) or "seen" (what the window
+  // has shown of each); GuideRrtParams.
   std::string guide_view = "local";
 
   std::string ToJson() const;

@@ -73,7 +73,7 @@ NetworkConfig NetworkConfigFromJson(const nlohmann::json& json) {
   if (json.contains("guide_view")) {  // absent: local, the only view before there was a choice
     const nlohmann::json& value = json["guide_view"];
     if (!value.is_string() || !IsGuideView(value.get<std::string>()))
-      throw std::runtime_error("network 'guide_view' must be \"local\" or \"memory\"");
+      throw std::runtime_error("network 'guide_view' must be " + GuideViewList());
     c.guide_view = value.get<std::string>();
   }
   return c;

@@ -30,7 +30,7 @@ class Policy {
   // over this share of the half action range.
   bool guided() const;
   double guide_correction() const;
-  // Observation version 4: what its guide knows of the map, "local" or "memory" (GuideRrtParams).
+  // Observation version 4: what its guide knows of the map, "local", "memory" or "seen" (GuideRrtParams).
   const std::string& guide_view() const;
 
   struct Impl;  // learn/policy_impl.h

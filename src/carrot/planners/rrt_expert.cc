@@ -303,25 +303,30 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const Occupancy
                                        Eigen::Vector2d(-grid.behind, -grid.side), Eigen::Vector2d(grid.ahead, -grid.side)}) {
     window.vertices.push_back(walker.com.position + to_world * corner);
   }
-  bool grew = false;  // view seen: a polygon's seen part grew
+  // View seen: a polygon in the window may have grown, so the known map is rebuilt. A union that
+  // Boost.Geometry refuses (it throws on input it finds self-intersecting) or leaves invalid keeps
+  // the old parts, and this step knows the window's cut beside them; the next step tries again.
+  bool seen_in_window = false;
+  std::vector<std::vector<Polygon>> unmerged(scenario_.obstacles.size());
   if (view_ == RrtView::kSeen) {
     for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
       const Obstacle& obstacle = scenario_.obstacles[i];
       if (!in_window[i] || obstacle.type() != ShapeType::kPolygon) continue;
+      seen_in_window = true;
       std::vector<Polygon> cut = IntersectPolygons(obstacle.polygon(), window);
-      std::vector<Polygon> united = UnitePolygons(seen_parts_[i], cut);
-      // A union Boost.Geometry could not make valid (near-degenerate overlaps) keeps the cuts
-      // beside the old parts instead: the same area, in more pieces.
-      const bool valid = std::all_of(united.begin(), united.end(), [](const Polygon& p) { return Obstacle::MakePolygon(p).ok(); });
-      if (!valid) {
-        united = seen_parts_[i];
-        united.insert(united.end(), cut.begin(), cut.end());
+      std::vector<Polygon> united;
+      bool valid = true;
+      try {
+        united = UnitePolygons(seen_parts_[i], cut);
+      } catch (const std::exception&) {
+        valid = false;
       }
-      seen_parts_[i] = std::move(united);
-      grew = true;
+      valid = valid && std::all_of(united.begin(), united.end(), [](const Polygon& p) { return Obstacle::MakePolygon(p).ok(); });
+      if (valid) seen_parts_[i] = std::move(united);
+      else unmerged[i] = std::move(cut);
     }
   }
-  if (changed || grew || view_ == RrtView::kLocal) {
+  if (changed || seen_in_window || view_ == RrtView::kLocal) {
     // The local view cuts each polygon to the window, and its parts move with the robot, so they
     // are rebuilt every step; the seen view plans on the parts seen so far.
     known_.obstacles.clear();
@@ -332,8 +337,8 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const Occupancy
         known_.obstacles.push_back(obstacle);
         continue;
       }
-      const std::vector<Polygon> parts =
-          view_ == RrtView::kSeen ? seen_parts_[i] : IntersectPolygons(obstacle.polygon(), window);
+      std::vector<Polygon> parts = view_ == RrtView::kSeen ? seen_parts_[i] : IntersectPolygons(obstacle.polygon(), window);
+      parts.insert(parts.end(), unmerged[i].begin(), unmerged[i].end());
       for (const Polygon& part : parts) {
         auto piece = Obstacle::MakePolygon(part);
         if (piece.ok()) known_.obstacles.push_back(std::move(piece).value());  // slivers are left out

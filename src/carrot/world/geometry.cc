@@ -29,9 +29,10 @@ bool Finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfi
 // Minimum polygon area and edge length accepted, to refuse slivers and repeated vertices.
 constexpr double kMinArea = 1e-4;        // m^2
 constexpr double kMinEdgeLength = 1e-4;  // m
-// UnitePolygons' simplification: below the 0.09375 m grid cells by far, above Boost.Geometry's
-// rounding of cut points (about 1e-7 m).
-constexpr double kUnionTolerance = 1e-3;  // m
+// UnitePolygons' simplification: above Boost.Geometry's rounding of cut points (about 1e-7 m), so
+// the collinear vertices that earlier cuts leave on an edge go, and small enough that applying it
+// again at every step of a 150-step episode moves no edge by more than 1.5 mm.
+constexpr double kUnionTolerance = 1e-5;  // m
 
 // Root of F(s) = (n0/(s+r0))^2 + (z1/(s+1))^2 - 1 by bisection (distance to an ellipse).
 double EllipseRoot(double r0, double z0, double z1, double g) {
@@ -311,6 +312,7 @@ std::vector<Polygon> OuterRings(const BgMultiPolygon& parts, double tolerance = 
     }
     if (tolerance > 0.0 && piece.vertices.size() > 1 && (piece.vertices.back() - piece.vertices.front()).norm() < kMinEdgeLength)
       piece.vertices.pop_back();
+    if (tolerance > 0.0 && std::abs(SignedArea(piece.vertices)) < kMinArea) continue;  // a sliver
     result.push_back(std::move(piece));
   }
   return result;

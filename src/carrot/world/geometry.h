@@ -92,8 +92,10 @@ BoundaryPoint PolygonBoundaryQuery(const std::vector<Eigen::Vector2d>& vertices,
 // The parts of `polygon` inside `window` (Boost.Geometry's intersection; both simple and
 // counter-clockwise), each as a polygon; none when they do not overlap.
 std::vector<Polygon> IntersectPolygons(const Polygon& polygon, const Polygon& window);
-// The union of two sets of polygons (Boost.Geometry's union_; each simple and counter-clockwise),
-// each part as its outer ring: a hole in the union is filled.
+// The union of two sets of polygons (Boost.Geometry's union_; each simple and counter-clockwise,
+// and the parts of `a` apart from each other), each part as its outer ring: a hole in the union is
+// filled. Simplified within 1e-5 m, slivers left out. Throws what Boost.Geometry throws on input it
+// finds invalid (boost::geometry::exception, a std::exception).
 std::vector<Polygon> UnitePolygons(const std::vector<Polygon>& a, const std::vector<Polygon>& b);
 
 }  // namespace carrot
