@@ -151,9 +151,7 @@ StatusOr<DemoDataset> CollectDemonstrations(const std::vector<Scenario>& suite, 
   a["greedy_steps"] = std::to_string(options.greedy_steps);
   if (guided) {
     a["guide_view"] = options.guide_view;
-    char exact[32];
-    std::snprintf(exact, sizeof(exact), "%.17g", share);  // read back and compared by CheckDemoGuide
-    a["guide_correction"] = exact;
+    a["guide_correction"] = GuideCorrectionText(share);  // read back and compared by CheckDemoGuide
     a["clipped_corrections"] = std::to_string(stats->clipped_corrections);
   }
   a["walker"] = "lip";

@@ -393,6 +393,12 @@ StatusOr<RewardVariant> DemoRewardVariant(const DemoDataset& dataset, const std:
                        "', not a reward variant (" + RewardVariantList() + ")");
 }
 
+std::string GuideCorrectionText(double share) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", share);
+  return text;
+}
+
 Status CheckDemoGuide(const DemoDataset& dataset, const std::filesystem::path& path, const std::string& view,
                       double share) {
   const auto attribute = [&](const char* key) {
@@ -409,8 +415,7 @@ Status CheckDemoGuide(const DemoDataset& dataset, const std::filesystem::path& p
       return Status::Error(path.string() + ": attribute 'guide_correction' is '" + text + "', not a number");
     }
     if (std::abs(demo_share - share) <= 1e-9 * share) return Status::Ok();
-    char run_share[32];
-    std::snprintf(run_share, sizeof(run_share), "%.17g", share);
+    const std::string run_share = GuideCorrectionText(share);
     return Status::Error(path.string() + ": its actions correct the guide over " + text + " of the half range and this run's over " +
                          run_share + ": collect them again with carrot collect --guide-view " + view + " --guide-correction " + run_share);
   }

@@ -79,5 +79,8 @@ StatusOr<RewardVariant> DemoRewardVariant(const DemoDataset& dataset, const std:
 // actions. A mismatch is an error naming `path` and the carrot collect option that fixes it.
 Status CheckDemoGuide(const DemoDataset& dataset, const std::filesystem::path& path, const std::string& view,
                       double share);
+// A guide correction share as the attribute 'guide_correction' holds it: 17 significant digits,
+// so that it reads back exactly.
+std::string GuideCorrectionText(double share);
 
 }  // namespace carrot

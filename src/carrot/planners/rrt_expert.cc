@@ -11,6 +11,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -285,23 +286,28 @@ bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from, double extra_inflatio
 
 bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const OccupancyGridParams& grid) {
   if (view_ == RrtView::kGlobal) return false;
-  const bool remembers = view_ == RrtView::kMemory || view_ == RrtView::kSeen;
   bool changed = false;
   std::vector<char> in_window(scenario_.obstacles.size(), 0);
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+    // Memory knows a seen obstacle whole for good; seen keeps it too, but a polygon's parts may grow.
+    const bool settled = known_ids_[i] && (view_ == RrtView::kMemory || (view_ == RrtView::kSeen &&
+                                                                        scenario_.obstacles[i].type() != ShapeType::kPolygon));
+    if (settled) continue;
     in_window[i] = ObstacleInMap(scenario_.obstacles[i], walker.com.position, walker.heading, grid) ? 1 : 0;
-    if (known_ids_[i] && remembers) continue;  // memory only grows
+    if (known_ids_[i] && view_ == RrtView::kSeen) continue;  // seen only grows
     if (in_window[i] != known_ids_[i]) {
       known_ids_[i] = in_window[i];
       changed = true;
     }
   }
-  // The window's corners in the world frame, counter-clockwise.
-  const Eigen::Rotation2Dd to_world(walker.heading);
+  // The window's corners in the world frame, counter-clockwise (the views that cut to it).
   Polygon window;
-  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(grid.ahead, grid.side), Eigen::Vector2d(-grid.behind, grid.side),
-                                       Eigen::Vector2d(-grid.behind, -grid.side), Eigen::Vector2d(grid.ahead, -grid.side)}) {
-    window.vertices.push_back(walker.com.position + to_world * corner);
+  if (view_ != RrtView::kMemory) {
+    const Eigen::Rotation2Dd to_world(walker.heading);
+    for (const Eigen::Vector2d& corner : {Eigen::Vector2d(grid.ahead, grid.side), Eigen::Vector2d(-grid.behind, grid.side),
+                                         Eigen::Vector2d(-grid.behind, -grid.side), Eigen::Vector2d(grid.ahead, -grid.side)}) {
+      window.vertices.push_back(walker.com.position + to_world * corner);
+    }
   }
   // View seen: a polygon in the window may have grown, so the known map is rebuilt. A union that
   // Boost.Geometry refuses (it throws on input it finds self-intersecting) or leaves invalid keeps
@@ -314,15 +320,24 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const Occupancy
       if (!in_window[i] || obstacle.type() != ShapeType::kPolygon) continue;
       seen_in_window = true;
       std::vector<Polygon> cut = IntersectPolygons(obstacle.polygon(), window);
-      std::vector<Polygon> united;
-      bool valid = true;
+      std::vector<Polygon> old;
+      for (const Obstacle& part : seen_parts_[i]) old.push_back(part.polygon());
+      // The union's parts as obstacles, or none when one of them is not a valid polygon.
+      const auto unite = [&]() -> std::optional<std::vector<Obstacle>> {
+        std::vector<Obstacle> parts;
+        for (const Polygon& united : UnitePolygons(old, cut)) {
+          auto part = Obstacle::MakePolygon(united);
+          if (!part.ok()) return std::nullopt;
+          parts.push_back(std::move(part).value());
+        }
+        return parts;
+      };
+      std::optional<std::vector<Obstacle>> united;
       try {
-        united = UnitePolygons(seen_parts_[i], cut);
+        united = unite();
       } catch (const std::exception&) {
-        valid = false;
       }
-      valid = valid && std::all_of(united.begin(), united.end(), [](const Polygon& p) { return Obstacle::MakePolygon(p).ok(); });
-      if (valid) seen_parts_[i] = std::move(united);
+      if (united) seen_parts_[i] = std::move(*united);
       else unmerged[i] = std::move(cut);
     }
   }
@@ -337,9 +352,9 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const Occupancy
         known_.obstacles.push_back(obstacle);
         continue;
       }
-      std::vector<Polygon> parts = view_ == RrtView::kSeen ? seen_parts_[i] : IntersectPolygons(obstacle.polygon(), window);
-      parts.insert(parts.end(), unmerged[i].begin(), unmerged[i].end());
-      for (const Polygon& part : parts) {
+      if (view_ == RrtView::kSeen) known_.obstacles.insert(known_.obstacles.end(), seen_parts_[i].begin(), seen_parts_[i].end());
+      const std::vector<Polygon> cuts = view_ == RrtView::kSeen ? std::move(unmerged[i]) : IntersectPolygons(obstacle.polygon(), window);
+      for (const Polygon& part : cuts) {
         auto piece = Obstacle::MakePolygon(part);
         if (piece.ok()) known_.obstacles.push_back(std::move(piece).value());  // slivers are left out
       }

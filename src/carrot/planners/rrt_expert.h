@@ -140,7 +140,7 @@ class RrtExpertPlanner final : public SubgoalPlanner {
   Scenario scenario_;
   Scenario known_;              // scenario_ with only the obstacles the view knows
   std::vector<char> known_ids_;  // per obstacle of scenario_: known (views other than global)
-  std::vector<std::vector<Polygon>> seen_parts_;  // per obstacle: what the windows showed (view seen)
+  std::vector<std::vector<Obstacle>> seen_parts_;  // per obstacle: what the windows showed (view seen)
   uint64_t seed_ = 0;
   std::vector<Eigen::Vector2d> path_;
   std::vector<double> arc_;     // cumulative arc length at each path vertex
