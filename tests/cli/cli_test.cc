@@ -100,9 +100,10 @@ TEST(Cli, TrainTakesTheDiscountAndEntropyTarget) {
   EXPECT_NE(RunCarrot(run + " --gamma 1.5", true).exit_code, 0);
 }
 
-// Observation version 4: a guided SAC run trains, its policy walks with its guide in `carrot run`,
-// and the trainers without a guide refuse the version before making a run folder.
-TEST(Cli, TrainsAGuidedPolicyWithSacAndRefusesPpo) {
+// Observation version 4: a guided SAC run trains and its policy walks with its guide in `carrot
+// run`; guided PPO trains too, and its policy file carries the guide; bad guide options are
+// refused before a run folder is made.
+TEST(Cli, TrainsGuidedPoliciesWithSacAndPpo) {
   const auto out = std::filesystem::path(testing::TempDir()) / "train-guided";
   std::filesystem::remove_all(out);
   const std::string run = "train --algo sac --observation-version 4 --max-steps 3 --random-steps 4 --quiet --out ";
@@ -127,12 +128,49 @@ TEST(Cli, TrainsAGuidedPolicyWithSacAndRefusesPpo) {
   EXPECT_EQ(contract["network"]["guide_correction"], 0.5);
   EXPECT_EQ(contract["network"]["guide_view"], "memory");
   EXPECT_NE(contract["output"]["guided"].get<std::string>().find("F = network.guide_correction"), std::string::npos);
-  const auto other = std::filesystem::path(testing::TempDir()) / "train-guided-ppo";
-  const CommandResult refused =
-      RunCarrot("train --algo ppo --observation-version 4 --episodes 1 --quiet --out " + other.string(), true);
-  EXPECT_NE(refused.exit_code, 0);
-  EXPECT_NE(refused.output.find("--algo sac or sac-demo only"), std::string::npos) << refused.output;
-  EXPECT_FALSE(std::filesystem::exists(other));
+  // Guided PPO: every env of the rollout batch walks the guide's action corrected by the policy.
+  // With a goal behind the start and corrections within a tenth of the range, the untrained policy
+  // reaches it in every episode; without the guide it reaches it in none.
+  const auto behind = TempFile("guided-behind.yaml", "name: b\nstart: {x: 0, y: 0}\ngoal: {x: -3, y: 0}\n");
+  const auto ppo = std::filesystem::path(testing::TempDir()) / "train-guided-ppo";
+  const auto ppo_plain = std::filesystem::path(testing::TempDir()) / "train-unguided-ppo";
+  const std::string ppo_run = "train --algo ppo --suite " + behind.string() +
+                              " --episodes 4 --max-steps 40 --ppo-envs 2 --rollout-steps 8 --quiet --out ";
+  auto successes = [](const std::filesystem::path& folder) {
+    std::ifstream log(folder / "episodes.jsonl");
+    int lines = 0, reached = 0;
+    for (std::string line; std::getline(log, line); ++lines)
+      reached += nlohmann::json::parse(line)["outcome"] == "success" ? 1 : 0;
+    EXPECT_EQ(lines, 4);
+    return reached;
+  };
+  for (const auto& folder : {ppo, ppo_plain}) std::filesystem::remove_all(folder);
+  const CommandResult ppo_trained =
+      RunCarrot(ppo_run + ppo.string() + " --observation-version 4 --guide-view seen --guide-correction 0.1", true);
+  ASSERT_EQ(ppo_trained.exit_code, 0) << ppo_trained.output;
+  ASSERT_EQ(RunCarrot(ppo_run + ppo_plain.string(), true).exit_code, 0);
+  EXPECT_EQ(successes(ppo), 4);
+  EXPECT_EQ(successes(ppo_plain), 0);
+  std::ifstream ppo_file(ppo / "config.json");
+  const nlohmann::json ppo_network = nlohmann::json::parse(ppo_file)["ppo"]["network"];
+  EXPECT_EQ(ppo_network["scalar_inputs"], 19);
+  EXPECT_EQ(ppo_network["guide_view"], "seen");
+  EXPECT_EQ(ppo_network["guide_correction"], 0.1);
+  const auto ppo_contract = ppo / "guided.ts";
+  ASSERT_EQ(RunCarrot("export " + (ppo / "policy.pt").string() + " --out " + ppo_contract.string() + " --quiet", true)
+                .exit_code,
+            0);
+  std::ifstream ppo_contract_file(ppo / "policy_contract.json");
+  const nlohmann::json ppo_exported = nlohmann::json::parse(ppo_contract_file);
+  EXPECT_EQ(ppo_exported["observation_version"], 4);
+  EXPECT_EQ(ppo_exported["network"]["guide_view"], "seen");
+  EXPECT_EQ(ppo_exported["network"]["guide_correction"], 0.1);
+  const CommandResult ppo_walked = RunCarrot("run --planner policy --policy " + (ppo / "policy.pt").string() +
+                                                 " --scenario " + scenario.string() + " --max-steps 3 --json",
+                                             false);
+  ASSERT_EQ(ppo_walked.exit_code, 0) << ppo_walked.output;
+  const auto other = std::filesystem::path(testing::TempDir()) / "train-guided-refused";
+  std::filesystem::remove_all(other);
   EXPECT_NE(RunCarrot("train --algo sac --observation-version 5 --episodes 1 --quiet --out " + other.string(), true)
                 .exit_code,
             0);
@@ -155,9 +193,9 @@ TEST(Cli, TrainsAGuidedPolicyWithSacAndRefusesPpo) {
 }
 
 // Guided demonstrations: carrot collect --guide-view records corrections of a guide, a guided
-// SAC+demo trains on them, and a run whose guide differs from the file's (or has none) is refused
+// SAC+demo and a guided CQL train on them, and a run whose guide differs from the file's (or has none) is refused
 // with the option that fixes it, before it makes a run folder.
-TEST(Cli, AGuidedSacDemoTrainsOnDemonstrationsCollectedWithItsGuide) {
+TEST(Cli, AGuidedSacDemoAndCqlTrainOnDemonstrationsCollectedWithTheirGuide) {
   const auto dir = std::filesystem::path(testing::TempDir());
   const auto scenario = TempFile("guided-demos.yaml", "name: gd\nstart: {x: 0, y: 0}\ngoal: {x: 4, y: 0}\n"
                                                        "obstacles:\n  - {type: circle, center: [2, 0.2], radius: 0.5}\n");
@@ -178,6 +216,18 @@ TEST(Cli, AGuidedSacDemoTrainsOnDemonstrationsCollectedWithItsGuide) {
   const CommandResult trained = RunCarrot(train + out.string() + " --guide-view memory --demos " + guided.string(), true);
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
   EXPECT_TRUE(std::filesystem::exists(out / "policy.pt"));
+  // Offline CQL trains on the same file, its evaluation episodes walking with the guide.
+  const auto cql = dir / "train-guided-cql";
+  std::filesystem::remove_all(cql);
+  const CommandResult cql_trained =
+      RunCarrot("train --algo cql --updates-per-episode 2 --suite " + scenario.string() +
+                    " --max-steps 3 --episodes 2 --quiet --observation-version 4 --guide-view memory --demos " +
+                    guided.string() + " --out " + cql.string(),
+                true);
+  ASSERT_EQ(cql_trained.exit_code, 0) << cql_trained.output;
+  std::ifstream cql_file(cql / "config.json");
+  EXPECT_EQ(nlohmann::json::parse(cql_file)["sac"]["network"]["guide_view"], "memory");
+  EXPECT_TRUE(std::filesystem::exists(cql / "policy.pt"));
 
   const auto other = dir / "train-guided-demo-refused";
   std::filesystem::remove_all(other);
@@ -194,6 +244,13 @@ TEST(Cli, AGuidedSacDemoTrainsOnDemonstrationsCollectedWithItsGuide) {
                                            true);
   EXPECT_NE(unguided.exit_code, 0);
   EXPECT_NE(unguided.output.find("they train a guided policy only"), std::string::npos) << unguided.output;
+  const CommandResult cql_without_guide =
+      RunCarrot("train --algo cql --suite " + scenario.string() + " --max-steps 3 --episodes 1 --quiet "
+                "--observation-version 4 --guide-view memory --out " + other.string() + " --demos " + plain.string(),
+                true);
+  EXPECT_NE(cql_without_guide.exit_code, 0);
+  EXPECT_NE(cql_without_guide.output.find("carrot collect --guide-view memory"), std::string::npos)
+      << cql_without_guide.output;
   EXPECT_FALSE(std::filesystem::exists(other));
 }
 

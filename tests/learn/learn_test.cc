@@ -571,6 +571,25 @@ TEST(Ppo, ATargetKlStopsTheEpochsAtTheFirstMinibatchPastIt) {
   EXPECT_EQ(stopped.epochs, 1);
   EXPECT_EQ(stopped.minibatches, 1);
   EXPECT_LT(stopped.approx_kl, 1e-9);
+  EXPECT_EQ(stopped.value_minibatches, 0);
+
+  // kl_stop "policy": the same stop ends the actor's steps, and the value network goes on through
+  // every remaining minibatch alone. The actor ends as the stopped one's; the value does not.
+  config.kl_stop = "policy";
+  learn::PpoAgent value_on(config, 5);
+  const learn::Rollout rollout = RandomRollout(value_on, 64, 11);
+  const learn::PpoLosses on = value_on.Update(rollout);
+  EXPECT_TRUE(on.stopped_early);
+  EXPECT_EQ(on.epochs, 1);
+  EXPECT_EQ(on.minibatches, 1);
+  EXPECT_EQ(on.value_minibatches, 15);  // 16 - the one that stepped both
+  const auto stopped_actor = stopping.actor()->parameters(), on_actor = value_on.actor()->parameters();
+  ASSERT_EQ(stopped_actor.size(), on_actor.size());
+  for (size_t i = 0; i < on_actor.size(); ++i) EXPECT_TRUE(torch::equal(stopped_actor[i], on_actor[i])) << i;
+  const torch::Tensor grid = torch::from_blob(const_cast<float*>(rollout.grids.data()), {1, 1, learn::kGridSide, learn::kGridSide}).clone();
+  const torch::Tensor scalars = torch::from_blob(const_cast<float*>(rollout.scalars.data()), {1, kScalarCount}).clone();
+  EXPECT_NE(value_on.Value(grid, scalars), stopping.Value(grid, scalars));
+  config.kl_stop = "all";
 
   // A target no update reaches changes nothing.
   config.target_kl = 10.0;

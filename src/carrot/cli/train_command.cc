@@ -69,6 +69,10 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   command->add_option("--target-kl", o->ppo.target_kl,
                       "ppo: stop a rollout's epochs once a minibatch's approximate KL passes 1.5 x this (default 0.02; 0: never)")
       ->check(CLI::Range(0.0, 10.0));
+  command->add_option("--kl-stop", o->ppo.kl_stop,
+                      "ppo: what --target-kl stops, all (default: the rollout's updates) or policy (the value "
+                      "network goes on through the remaining epochs alone)")
+      ->check(CLI::IsMember({"all", "policy"}));
   command->add_option("--ppo-envs", o->ppo.envs, "ppo: envs of the rollout batch (default 8)")->check(CLI::Range(1, 256));
   command->add_option("--rollout-steps", o->ppo.rollout_steps, "ppo: transitions per update, whole episodes (default 2048)")
       ->check(CLI::Range(1, 10000000));
@@ -97,8 +101,8 @@ losses.jsonl. A killed run continues with the same command plus --resume.)");
   auto observation_version = std::make_shared<int>(2);
   command->add_option("--observation-version", *observation_version,
                       "networks' scalar inputs: 2 (default: 14 scalars), 3 (adds the progress memory and the steps "
-                      "walked: 17) or 4 (adds a guide's action, which the policy corrects; --algo sac, or sac-demo "
-                      "with demonstrations from carrot collect --guide-view: 19; "
+                      "walked: 17) or 4 (adds a guide's action, which the policy corrects: 19; sac-demo and cql "
+                      "need demonstrations from carrot collect --guide-view; "
                       "docs/mdp.md)")
       ->check(CLI::IsMember({2, 3, 4}));
   command->add_option("--guide-correction", o->sac.network.guide_correction,

@@ -87,6 +87,9 @@ struct PpoConfig {
   // rollout's policy passes 1.5 x this, before its step (0: every epoch runs). Ours: without it
   // PPO's updates grew to a KL of 0.04-1.6 and its success collapsed (docs/training.md, PPO).
   double target_kl = 0.02;
+  // What that stop ends: "all" (the rollout's updates, value network's too) or "policy" (the
+  // value network goes on through the remaining epochs alone, docs/training.md, "A guided PPO").
+  std::string kl_stop = "all";
   NetworkConfig network;
 
   std::string ToJson() const;

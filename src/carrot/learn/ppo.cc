@@ -22,6 +22,7 @@ std::string PpoConfig::ToJson() const {
   json["entropy_coefficient"] = entropy_coefficient;
   json["max_grad_norm"] = max_grad_norm;
   if (target_kl > 0.0) json["target_kl"] = target_kl;  // absent: runs made before it resume with --target-kl 0
+  if (kl_stop != "all") json["kl_stop"] = kl_stop;     // absent: runs made before it resume
   json["network"] = nlohmann::json::parse(network.ToJson());
   return json.dump();
 }
@@ -116,12 +117,28 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
   // otherwise dominate a joint norm and shrink the policy's steps to nothing.
   const std::vector<torch::Tensor> actor_parameters = actor_->parameters(), value_parameters = value_->parameters();
   const double half_log_two_pi_e = 0.5 * std::log(2.0 * M_PI * M_E);
-  for (int epoch = 0; epoch < config_.epochs && !losses.stopped_early; ++epoch) {
-    ++losses.epochs;
+  // Past the KL stop with kl_stop "policy": a step of the value network alone. The actor's
+  // gradients are left undefined, so Adam leaves its weights and moments as they are.
+  const bool value_goes_on = config_.kl_stop == "policy";
+  const auto value_step = [&](const torch::Tensor& g, const torch::Tensor& s, const torch::Tensor& index) {
+    const torch::Tensor value_loss = torch::mse_loss(value_->forward(g, s), all_returns.index_select(0, index));
+    optimizer_->zero_grad();
+    (config_.value_coefficient * value_loss).backward();
+    for (torch::Tensor p : actor_parameters) p.mutable_grad() = torch::Tensor();
+    torch::nn::utils::clip_grad_norm_(value_parameters, config_.max_grad_norm);
+    optimizer_->step();
+    ++losses.value_minibatches;
+  };
+  for (int epoch = 0; epoch < config_.epochs && (!losses.stopped_early || value_goes_on); ++epoch) {
+    if (!losses.stopped_early) ++losses.epochs;
     const torch::Tensor order = torch::randperm(n, generator_, torch::kInt64);
     for (int64_t start = 0; start < n; start += config_.minibatch) {
       const torch::Tensor index = order.slice(0, start, std::min(n, start + config_.minibatch));
       const torch::Tensor g = grids.index_select(0, index), s = scalars.index_select(0, index);
+      if (losses.stopped_early) {
+        value_step(g, s, index);
+        continue;
+      }
       const torch::Tensor u = pre_tanh.index_select(0, index), old = all_old.index_select(0, index);
       torch::Tensor adv = all_advantages.index_select(0, index);
       if (adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);  // per-minibatch normalisation
@@ -131,7 +148,9 @@ PpoLosses PpoAgent::Update(const Rollout& r) {
       const double approx_kl = ((ratio - 1.0) - log_ratio.detach()).mean().item<double>();
       if (config_.target_kl > 0.0 && approx_kl > 1.5 * config_.target_kl) {
         losses.stopped_early = true;
-        break;
+        if (!value_goes_on) break;
+        value_step(g, s, index);
+        continue;
       }
       const torch::Tensor policy_loss = ClippedPolicyLoss(log_ratio, adv, config_.clip);
       const torch::Tensor value_loss = torch::mse_loss(value_->forward(g, s), all_returns.index_select(0, index));

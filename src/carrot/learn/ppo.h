@@ -39,6 +39,7 @@ struct PpoLosses {
   int minibatches = 0;           // that stepped
   int epochs = 0;                // begun
   bool stopped_early = false;    // by PpoConfig::target_kl
+  int value_minibatches = 0;     // that stepped the value network alone, after a stop with kl_stop "policy"
 };
 
 struct PpoAction {

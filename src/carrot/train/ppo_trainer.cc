@@ -15,6 +15,7 @@
 #include "carrot/learn/sac.h"
 #include "carrot/learn/squashed_gaussian.h"
 #include "carrot/mpc/lmpc.h"
+#include "carrot/planners/rrt_expert.h"
 #include "carrot/sim/env_batch.h"
 #include "carrot/sim/lip_walker.h"
 #include "carrot/train/run_common.h"
@@ -80,6 +81,8 @@ Status TrainPpo(const TrainOptions& options, const std::vector<Scenario>& scenar
   const learn::PpoConfig& ppo = options.ppo;
   if (ppo.envs < 1 || ppo.rollout_steps < 1 || ppo.minibatch < 1 || ppo.epochs < 1)
     return Status::Error("train: PPO needs at least one env, rollout step, minibatch row and epoch");
+  if (ppo.kl_stop != "all" && ppo.kl_stop != "policy")
+    return Status::Error("train: --kl-stop must be all or policy, is '" + ppo.kl_stop + "'");
   learn::SetTorchThreads(options.threads);
   const std::string config = options.ToJson();
   learn::PpoAgent agent(ppo, options.seed);
@@ -104,6 +107,13 @@ Status TrainPpo(const TrainOptions& options, const std::vector<Scenario>& scenar
   EnvBatch batch(ppo.envs, [] { return EnvParts{std::make_unique<Lmpc>(), std::make_unique<LipWalker>()}; }, 1,
                  episode_params, options.reward);
   const int envs = batch.size();
+  if (ObservationVersion(ppo.network.scalar_inputs) == kGuidedObservationVersion) {
+    for (int i = 0; i < envs; ++i) {
+      NavigationEnv& env = batch.env(i);
+      env.SetGuide(std::make_unique<RrtExpertPlanner>(GuideRrtParams(env.subgoal_params(), ppo.network.guide_view)),
+                   ppo.network.guide_correction);
+    }
+  }
 
   const auto started_at = Clock::now();
   const int64_t first_episode = state.episode, first_steps = state.env_steps, first_updates = state.updates;
@@ -207,6 +217,7 @@ Status TrainPpo(const TrainOptions& options, const std::vector<Scenario>& scenar
     line["clip_fraction"] = losses.clip_fraction;
     line["epochs"] = losses.epochs;
     line["stopped_early"] = losses.stopped_early;
+    if (ppo.kl_stop != "all") line["value_minibatches"] = losses.value_minibatches;
     loss_out << line.dump() << "\n";
     ++state.rollouts;
 

@@ -115,10 +115,6 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     return Status::Error("train: the replay capacity must hold at least one batch");
   }
   const bool guided = ObservationVersion(options.sac.network.scalar_inputs) == kGuidedObservationVersion;
-  if (guided && options.algo != "sac" && options.algo != "sac-demo") {
-    return Status::Error("train: observation version 4 (a guided policy) trains with --algo sac or sac-demo only: "
-                         "PPO's rollouts carry no guide, and a guided CQL has not been tried");
-  }
   const double share = options.sac.network.guide_correction;
   if (!(share > 0.0 && share <= 1.0)) return Status::Error("train: --guide-correction must be in (0, 1]");
   if (!guided && share != 1.0) return Status::Error("train: --guide-correction needs --observation-version 4");
@@ -151,7 +147,13 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     return Status::Error("train: --async is for the online SAC trainers (sac-demo, sac)");
   }
   if (Status prepared = PrepareRunFolder(options); !prepared.ok()) return prepared;
-  if (options.algo == "ppo") return TrainPpo(options, scenarios.value(), progress);
+  if (options.algo == "ppo") {
+    if (!guided) return TrainPpo(options, scenarios.value(), progress);
+    TrainOptions ppo = options;  // the guide options live in the SAC networks; PPO's policy file carries them too
+    ppo.ppo.network.guide_view = view;
+    ppo.ppo.network.guide_correction = share;
+    return TrainPpo(ppo, scenarios.value(), progress);
+  }
   const fs::path checkpoint = options.out / "checkpoint.pt";
   std::error_code error;
 
