@@ -265,6 +265,34 @@ TEST(RrtExpert, TheLocalViewKnowsOnlyThePartOfAWallInItsWindow) {
   }
 }
 
+Polygon Box(double x0, double y0, double x1, double y1) {
+  return Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+}
+
+// A seen polygon's parts grow by the union with each cut; a union that comes out invalid (here
+// from a self-crossing cut, which Boost.Geometry unites into a self-crossing ring) keeps the
+// known parts, and the cut's valid pieces are known for this step only.
+TEST(RrtExpert, ASeenUnionThatFailsKeepsTheKnownPartsAndTheCutForOneStep) {
+  const std::vector<Obstacle> known = {Obstacle::MakePolygon(Box(0, 0, 1, 1)).value()};
+  const SeenUpdate grown = UniteSeenParts(known, {Box(0.5, 0, 2, 1)});
+  EXPECT_TRUE(grown.united);
+  ASSERT_EQ(grown.parts.size(), 1u);
+  EXPECT_NEAR(std::abs(SignedArea(grown.parts[0].polygon().vertices)), 2.0, 1e-9);
+  EXPECT_TRUE(grown.this_step.empty());
+  const SeenUpdate apart = UniteSeenParts(known, {Box(5, 5, 6, 6)});
+  EXPECT_TRUE(apart.united);
+  EXPECT_EQ(apart.parts.size(), 2u);
+
+  const Polygon bow_tie{{{0.5, 0.5}, {2, 2}, {2, 0.5}, {0.5, 2}}};
+  ASSERT_FALSE(Obstacle::MakePolygon(bow_tie).ok());
+  const SeenUpdate refused = UniteSeenParts(known, {bow_tie, Box(5, 5, 6, 6)});
+  EXPECT_FALSE(refused.united);
+  ASSERT_EQ(refused.parts.size(), 1u);
+  EXPECT_EQ(refused.parts[0].polygon().vertices, known[0].polygon().vertices);
+  ASSERT_EQ(refused.this_step.size(), 1u);  // the box; the self-crossing piece is no obstacle
+  EXPECT_NEAR(std::abs(SignedArea(refused.this_step[0].polygon().vertices)), 1.0, 1e-9);
+}
+
 // The seen view keeps of a wall what its windows have shown: the union of the cuts, which grows
 // as the robot moves and never shrinks, between local (this window's cut) and memory (whole).
 TEST(RrtExpert, TheSeenViewKeepsThePartsOfAWallItsWindowsHaveShown) {

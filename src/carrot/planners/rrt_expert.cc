@@ -11,7 +11,6 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
-#include <optional>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -284,6 +283,40 @@ bool RrtExpertPlanner::Replan(const Eigen::Vector2d& from, double extra_inflatio
   return true;
 }
 
+namespace {
+// The pieces that are valid polygons (slivers are left out).
+std::vector<Obstacle> ValidPieces(const std::vector<Polygon>& pieces) {
+  std::vector<Obstacle> valid;
+  for (const Polygon& piece : pieces) {
+    auto obstacle = Obstacle::MakePolygon(piece);
+    if (obstacle.ok()) valid.push_back(std::move(obstacle).value());
+  }
+  return valid;
+}
+}  // namespace
+
+SeenUpdate UniteSeenParts(const std::vector<Obstacle>& known, const std::vector<Polygon>& cut) {
+  std::vector<Polygon> old;
+  for (const Obstacle& part : known) old.push_back(part.polygon());
+  SeenUpdate update;
+  try {
+    for (const Polygon& united : UnitePolygons(old, cut)) {
+      auto part = Obstacle::MakePolygon(united);
+      if (!part.ok()) {
+        update.united = false;
+        break;
+      }
+      update.parts.push_back(std::move(part).value());
+    }
+  } catch (const std::exception&) {
+    update.united = false;
+  }
+  if (update.united) return update;
+  update.parts = known;
+  update.this_step = ValidPieces(cut);
+  return update;
+}
+
 bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const OccupancyGridParams& grid) {
   if (view_ == RrtView::kGlobal) return false;
   bool changed = false;
@@ -313,32 +346,15 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const Occupancy
   // Boost.Geometry refuses (it throws on input it finds self-intersecting) or leaves invalid keeps
   // the old parts, and this step knows the window's cut beside them; the next step tries again.
   bool seen_in_window = false;
-  std::vector<std::vector<Polygon>> unmerged(scenario_.obstacles.size());
+  std::vector<std::vector<Obstacle>> unmerged(scenario_.obstacles.size());
   if (view_ == RrtView::kSeen) {
     for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
       const Obstacle& obstacle = scenario_.obstacles[i];
       if (!in_window[i] || obstacle.type() != ShapeType::kPolygon) continue;
       seen_in_window = true;
-      std::vector<Polygon> cut = IntersectPolygons(obstacle.polygon(), window);
-      std::vector<Polygon> old;
-      for (const Obstacle& part : seen_parts_[i]) old.push_back(part.polygon());
-      // The union's parts as obstacles, or none when one of them is not a valid polygon.
-      const auto unite = [&]() -> std::optional<std::vector<Obstacle>> {
-        std::vector<Obstacle> parts;
-        for (const Polygon& united : UnitePolygons(old, cut)) {
-          auto part = Obstacle::MakePolygon(united);
-          if (!part.ok()) return std::nullopt;
-          parts.push_back(std::move(part).value());
-        }
-        return parts;
-      };
-      std::optional<std::vector<Obstacle>> united;
-      try {
-        united = unite();
-      } catch (const std::exception&) {
-      }
-      if (united) seen_parts_[i] = std::move(*united);
-      else unmerged[i] = std::move(cut);
+      SeenUpdate update = UniteSeenParts(seen_parts_[i], IntersectPolygons(obstacle.polygon(), window));
+      seen_parts_[i] = std::move(update.parts);
+      unmerged[i] = std::move(update.this_step);
     }
   }
   if (changed || seen_in_window || view_ == RrtView::kLocal) {
@@ -352,12 +368,13 @@ bool RrtExpertPlanner::UpdateKnownMap(const WalkerState& walker, const Occupancy
         known_.obstacles.push_back(obstacle);
         continue;
       }
-      if (view_ == RrtView::kSeen) known_.obstacles.insert(known_.obstacles.end(), seen_parts_[i].begin(), seen_parts_[i].end());
-      const std::vector<Polygon> cuts = view_ == RrtView::kSeen ? std::move(unmerged[i]) : IntersectPolygons(obstacle.polygon(), window);
-      for (const Polygon& part : cuts) {
-        auto piece = Obstacle::MakePolygon(part);
-        if (piece.ok()) known_.obstacles.push_back(std::move(piece).value());  // slivers are left out
+      if (view_ == RrtView::kSeen) {
+        known_.obstacles.insert(known_.obstacles.end(), seen_parts_[i].begin(), seen_parts_[i].end());
+        known_.obstacles.insert(known_.obstacles.end(), unmerged[i].begin(), unmerged[i].end());
+        continue;
       }
+      for (Obstacle& piece : ValidPieces(IntersectPolygons(obstacle.polygon(), window)))
+        known_.obstacles.push_back(std::move(piece));
     }
   }
   stats_.known_obstacles = static_cast<int>(known_.obstacles.size());

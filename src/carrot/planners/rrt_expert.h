@@ -79,6 +79,17 @@ enum class RrtView { kGlobal, kMemory, kLocal, kSeen };
 StatusOr<RrtView> ParseRrtView(const std::string& name);
 Status ValidateRrtParams(const RrtParams& params);
 
+// View seen, one polygon: what is known of it after a window cut `cut` from it. `parts` is the
+// union of the known parts and the cut, each a valid obstacle. Where Boost.Geometry throws on
+// them, or leaves a part that is not a valid polygon, `parts` is the known parts unchanged and
+// `this_step` the cut's valid pieces, known for this step only (the next step unites again).
+struct SeenUpdate {
+  std::vector<Obstacle> parts;
+  std::vector<Obstacle> this_step;
+  bool united = true;
+};
+SeenUpdate UniteSeenParts(const std::vector<Obstacle>& known, const std::vector<Polygon>& cut);
+
 struct RrtStats {
   int plans = 0;           // successful plans this episode
   int failures = 0;        // plans that found no exact path within the budget
