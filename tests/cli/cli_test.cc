@@ -146,13 +146,20 @@ TEST(Cli, TrainsGuidedPoliciesWithSacAndPpo) {
   };
   for (const auto& folder : {ppo, ppo_plain}) std::filesystem::remove_all(folder);
   const CommandResult ppo_trained =
-      RunCarrot(ppo_run + ppo.string() + " --observation-version 4 --guide-view seen --guide-correction 0.1", true);
+      RunCarrot(ppo_run + ppo.string() + " --observation-version 4 --guide-view seen --guide-correction 0.1 --kl-stop policy",
+                true);
   ASSERT_EQ(ppo_trained.exit_code, 0) << ppo_trained.output;
   ASSERT_EQ(RunCarrot(ppo_run + ppo_plain.string(), true).exit_code, 0);
   EXPECT_EQ(successes(ppo), 4);
   EXPECT_EQ(successes(ppo_plain), 0);
   std::ifstream ppo_file(ppo / "config.json");
-  const nlohmann::json ppo_network = nlohmann::json::parse(ppo_file)["ppo"]["network"];
+  const nlohmann::json ppo_config = nlohmann::json::parse(ppo_file)["ppo"];
+  EXPECT_EQ(ppo_config["kl_stop"], "policy");
+  std::ifstream ppo_losses(ppo / "losses.jsonl");
+  std::string first_loss;
+  ASSERT_TRUE(std::getline(ppo_losses, first_loss));
+  EXPECT_TRUE(nlohmann::json::parse(first_loss).contains("value_minibatches")) << first_loss;
+  const nlohmann::json ppo_network = ppo_config["network"];
   EXPECT_EQ(ppo_network["scalar_inputs"], 19);
   EXPECT_EQ(ppo_network["guide_view"], "seen");
   EXPECT_EQ(ppo_network["guide_correction"], 0.1);
@@ -171,6 +178,7 @@ TEST(Cli, TrainsGuidedPoliciesWithSacAndPpo) {
   ASSERT_EQ(ppo_walked.exit_code, 0) << ppo_walked.output;
   const auto other = std::filesystem::path(testing::TempDir()) / "train-guided-refused";
   std::filesystem::remove_all(other);
+  EXPECT_NE(RunCarrot(ppo_run + other.string() + " --kl-stop value", true).exit_code, 0);
   EXPECT_NE(RunCarrot("train --algo sac --observation-version 5 --episodes 1 --quiet --out " + other.string(), true)
                 .exit_code,
             0);

@@ -81,8 +81,6 @@ Status TrainPpo(const TrainOptions& options, const std::vector<Scenario>& scenar
   const learn::PpoConfig& ppo = options.ppo;
   if (ppo.envs < 1 || ppo.rollout_steps < 1 || ppo.minibatch < 1 || ppo.epochs < 1)
     return Status::Error("train: PPO needs at least one env, rollout step, minibatch row and epoch");
-  if (ppo.kl_stop != "all" && ppo.kl_stop != "policy")
-    return Status::Error("train: --kl-stop must be all or policy, is '" + ppo.kl_stop + "'");
   learn::SetTorchThreads(options.threads);
   const std::string config = options.ToJson();
   learn::PpoAgent agent(ppo, options.seed);

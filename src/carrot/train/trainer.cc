@@ -143,6 +143,8 @@ Status Train(const TrainOptions& options, const TrainCallback& progress) {
     }
   }
 
+  if (options.ppo.kl_stop != "all" && options.ppo.kl_stop != "policy")
+    return Status::Error("train: --kl-stop must be all or policy, is '" + options.ppo.kl_stop + "'");
   if (options.asynchronous && (offline || options.algo == "ppo")) {
     return Status::Error("train: --async is for the online SAC trainers (sac-demo, sac)");
   }
