@@ -67,7 +67,7 @@ void AddCollectCommand(CLI::App& app) {
   command->add_option("--greedy-steps", o->collect.greedy_steps, "steps of each goal-direct segment (default 20)")
       ->check(CLI::Range(1, 1000));
   command->add_option("--guide-view", o->collect.guide_view,
-                      "guided demonstrations, for carrot train --algo sac-demo --observation-version 4: a guide "
+                      "guided demonstrations, for carrot train --algo sac-demo or cql --observation-version 4: a guide "
                       "with this view (local, memory or seen) plans at every step, and the expert's action is recorded "
                       "as the correction of the guide's that walks it (default: no guide)")
       ->check(CLI::IsMember(GuideViewNames()));
