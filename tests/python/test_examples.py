@@ -161,5 +161,80 @@ class Stands(unittest.TestCase):
             self.assertIn("no traces of method sac", result.stderr)
 
 
+ONE_DISC = """- name: one-disc
+  start: {x: 0, y: 0}
+  goal: {x: 5, y: 0.5}
+  obstacles:
+    - {type: circle, center: [2.5, 0.2], radius: 0.5}
+"""
+
+
+def walk_one_disc(folder, *arguments):
+    """rollout_headroom.py on the one-disc scenario; returns its result and its --json rows."""
+    suite = os.path.join(folder, "one.yaml")
+    with open(suite, "w") as f:
+        f.write(ONE_DISC)
+    out = os.path.join(folder, "rows.json")
+    result = run_example("rollout_headroom.py", "--suites", suite, "--processes", "1", "--json", out, *arguments)
+    if result.returncode != 0:
+        return result, None
+    with open(out) as f:
+        return result, json.load(f)
+
+
+class RolloutHeadroom(unittest.TestCase):
+    def test_the_rollout_is_never_slower_than_the_expert_it_improves(self):
+        with tempfile.TemporaryDirectory() as folder:
+            result, rows = walk_one_disc(folder, "--seeds", "1,2")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual([(r["scenario"], r["seed"]) for r in rows], [("one-disc", 1), ("one-disc", 2)])
+            for row in rows:
+                # The expert's own command is always a candidate and the env is deterministic.
+                self.assertIsNotNone(row["rrt-lmpc"])
+                self.assertIsNotNone(row["rollout"])
+                self.assertLessEqual(row["rollout"], row["rrt-lmpc"] + 1e-9)
+                self.assertLessEqual(row["rollout_steps"], 150)
+            # Round the disc there is something to gain: the lookahead finds it.
+            self.assertLess(min(r["rollout"] - r["rrt-lmpc"] for r in rows), -0.01)
+            mean = sum(r["rrt-lmpc"] / r["rollout"] for r in rows) / 2
+            self.assertIn(f"| 2 / 2 / 2 |", result.stdout)
+            self.assertIn(f"| {mean:.3f} |", result.stdout)
+
+    def test_free_walks_remove_the_obstacles_and_an_unknown_suite_is_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            free, rows = walk_one_disc(folder, "--free")
+            self.assertEqual(free.returncode, 0, free.stderr)
+            row = rows[0]
+            # Without the disc the goal-direct LMPC and the expert walk the same straight line.
+            self.assertAlmostEqual(row["lmpc"], row["rrt-lmpc"], delta=0.05)
+            refused = run_example("rollout_headroom.py", "--suites", os.path.join(folder, "none.yaml"))
+            self.assertNotEqual(refused.returncode, 0)
+            self.assertIn("rollout_headroom.py:", refused.stderr)
+            self.assertIn("none.yaml", refused.stderr)
+
+    def test_saved_rows_give_the_ratios_and_the_free_walk_bound_worked_out_by_hand(self):
+        def row(scenario, expert, lmpc, rollout):
+            return {"suite": "train", "scenario": scenario, "seed": 1, "rrt-lmpc": expert, "lmpc": lmpc,
+                    "rollout": rollout, "rollout_steps": 10}
+        with tempfile.TemporaryDirectory() as folder:
+            rows, free = os.path.join(folder, "rows.json"), os.path.join(folder, "free.json")
+            # a: expert 10.5, lmpc 12, rollout 10, free walk 10. b: lmpc failed; 20 / 19, free 16.
+            write_json(rows, [row("a", 10.5, 12.0, 10.0), row("b", 20.0, None, 19.0)])
+            write_json(free, [row("a", 10.0, 10.0, 10.0), row("b", 16.0, 16.0, 16.0)])
+            result = run_example("rollout_headroom.py", "--rows", rows, "--against-free", free)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            expert_ratio = (10.5 / 10 + 20 / 19) / 2
+            self.assertIn(f"| train | 2 | 2 / 1 / 2 | 15.25 / 14.50 (2) | {expert_ratio:.3f} | 1.200 (1 pairs) | 2 |",
+                          result.stdout)
+            self.assertIn(f"| train | rrt-lmpc | 2 | {(1.05 + 1.25) / 2:.3f} ({(1.05 + 1.25) / 2:.3f}) |", result.stdout)
+            self.assertIn("| train | lmpc | 1 | 1.200 (1.200) |", result.stdout)
+            self.assertIn(f"| train | rollout | 2 | {(1.0 + 19 / 16) / 2:.3f} ({(1.0 + 19 / 16) / 2:.3f}) |", result.stdout)
+            # A free file without scenario b's free walk leaves nothing to bound b against.
+            write_json(free, [row("c", 10.0, 10.0, 10.0)])
+            refused = run_example("rollout_headroom.py", "--rows", rows, "--against-free", free)
+            self.assertNotEqual(refused.returncode, 0)
+            self.assertIn("no episode of rrt-lmpc has a free walk", refused.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
