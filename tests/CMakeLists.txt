@@ -44,7 +44,8 @@ if(CARROT_BUILD_PYTHON)
   foreach(case test_env.ResetAndStep test_env.FullBodyWalker test_env.ScenariosAndErrors test_env.Spaces
                test_vector_and_planners.VectorEnvAutoreset test_vector_and_planners.PlannersAndPolicies
                test_export.TorchScriptExport test_export.OnnxExport test_examples.SpeedCap test_examples.CompareRuns
-               test_examples.DemoCoverage test_examples.Stands test_examples.RolloutHeadroom)
+               test_examples.DemoCoverage test_examples.Stands test_examples.RolloutHeadroom
+               test_examples.GuidedCorrections)
     add_test(NAME Python.${case} COMMAND ${CARROT_PYTHON_EXECUTABLE} -m unittest -v ${case}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.${case} PROPERTIES

@@ -236,5 +236,40 @@ class RolloutHeadroom(unittest.TestCase):
             self.assertIn("no episode of rrt-lmpc has a free walk", refused.stderr)
 
 
+GUIDED = os.path.join(EXAMPLES, "..", "policies", "experiments", "guided-memory-gamma097-seed1", "policy.pt")
+
+
+class GuidedCorrections(unittest.TestCase):
+    def test_the_walked_subgoal_is_the_guide_plus_the_correction_clipped_to_the_bounds(self):
+        sys.path.insert(0, EXAMPLES)
+        try:
+            import guided_corrections
+        finally:
+            sys.path.pop(0)
+        self.assertEqual(guided_corrections.walked((2.0, 0.1), (1.5, 0.0), 1.0), (2.0, 0.1))
+        d, phi = guided_corrections.walked((2.0, 0.1), (2.5, 0.2), 0.5)
+        self.assertAlmostEqual(d, 2.5)
+        self.assertAlmostEqual(phi, 0.2)
+        d, phi = guided_corrections.walked((2.8, 0.7), (3.0, 0.5), 1.0)
+        self.assertEqual(d, 3.0)
+        self.assertAlmostEqual(phi, math.pi / 4)
+
+    def test_a_guided_policy_is_tabled_against_its_guide_and_an_unguided_one_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            suite = os.path.join(folder, "one.yaml")
+            with open(suite, "w") as f:
+                f.write(ONE_DISC)
+            result = run_example("guided_corrections.py", GUIDED, "--suites", suite)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            row = [line for line in result.stdout.splitlines() if "one.yaml" in line]
+            self.assertEqual(len(row), 1, result.stdout)
+            cells = [c.strip() for c in row[0].strip("|").split("|")]
+            # The guide walks the scenario and so does the policy (pairs 1 in all three walks).
+            self.assertEqual([c[-3:] for c in cells[-3:]], ["(1)", "(1)", "(1)"])
+            refused = run_example("guided_corrections.py", "sac-demo", "--suites", suite)
+            self.assertNotEqual(refused.returncode, 0)
+            self.assertIn("sac-demo: not a guided policy", refused.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
