@@ -45,7 +45,7 @@ if(CARROT_BUILD_PYTHON)
                test_vector_and_planners.VectorEnvAutoreset test_vector_and_planners.PlannersAndPolicies
                test_export.TorchScriptExport test_export.OnnxExport test_examples.SpeedCap test_examples.CompareRuns
                test_examples.DemoCoverage test_examples.Stands test_examples.RolloutHeadroom
-               test_examples.GuidedCorrections)
+               test_examples.GuidedCorrections test_examples.TurnGain)
     add_test(NAME Python.${case} COMMAND ${CARROT_PYTHON_EXECUTABLE} -m unittest -v ${case}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.${case} PROPERTIES

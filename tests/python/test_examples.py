@@ -169,11 +169,17 @@ ONE_DISC = """- name: one-disc
 """
 
 
-def walk_one_disc(folder, *arguments):
-    """rollout_headroom.py on the one-disc scenario; returns its result and its --json rows."""
+def one_disc_suite(folder):
+    """Writes ONE_DISC to folder/one.yaml and returns its path."""
     suite = os.path.join(folder, "one.yaml")
     with open(suite, "w") as f:
         f.write(ONE_DISC)
+    return suite
+
+
+def walk_one_disc(folder, *arguments):
+    """rollout_headroom.py on the one-disc scenario; returns its result and its --json rows."""
+    suite = one_disc_suite(folder)
     out = os.path.join(folder, "rows.json")
     result = run_example("rollout_headroom.py", "--suites", suite, "--processes", "1", "--json", out, *arguments)
     if result.returncode != 0:
@@ -256,9 +262,7 @@ class GuidedCorrections(unittest.TestCase):
 
     def test_a_guided_policy_is_tabled_against_its_guide_and_an_unguided_one_refused(self):
         with tempfile.TemporaryDirectory() as folder:
-            suite = os.path.join(folder, "one.yaml")
-            with open(suite, "w") as f:
-                f.write(ONE_DISC)
+            suite = one_disc_suite(folder)
             result = run_example("guided_corrections.py", GUIDED, "--suites", suite)
             self.assertEqual(result.returncode, 0, result.stderr)
             row = [line for line in result.stdout.splitlines() if "one.yaml" in line]
@@ -269,6 +273,30 @@ class GuidedCorrections(unittest.TestCase):
             refused = run_example("guided_corrections.py", "sac-demo", "--suites", suite)
             self.assertNotEqual(refused.returncode, 0)
             self.assertIn("sac-demo: not a guided policy", refused.stderr)
+
+
+class TurnGain(unittest.TestCase):
+    def test_gain_one_is_the_planner_itself_and_every_gain_gets_a_row(self):
+        with tempfile.TemporaryDirectory() as folder:
+            suite = one_disc_suite(folder)
+            result = run_example("turn_gain.py", "--suites", suite, "--views", "global,memory", "--gains", "0.5")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            rows = [[c.strip() for c in line.strip("|").split("|")] for line in result.stdout.splitlines()
+                    if "one.yaml" in line]
+            # Gain 1 is added as the reference when not asked for.
+            self.assertEqual([(r[1], r[2]) for r in rows], [("global", "1"), ("global", "0.5"), ("memory", "1"),
+                                                           ("memory", "0.5")])
+            for row in rows:
+                self.assertEqual(row[3], "1/1")
+            self.assertEqual(rows[0][4], "1.000 (1)")
+            self.assertEqual(rows[2][4], "1.000 (1)")
+            # Halving the turn round the disc steers less.
+            self.assertLess(float(rows[1][6]), float(rows[0][6]))
+
+    def test_an_unknown_view_is_refused(self):
+        result = run_example("turn_gain.py", "--views", "global,everything")
+        self.assertNotEqual(result.returncode, 0)
+        self.assertIn("unknown view 'everything'", result.stderr)
 
 
 if __name__ == "__main__":
