@@ -218,6 +218,19 @@ class RolloutHeadroom(unittest.TestCase):
             self.assertIn("rollout_headroom.py:", refused.stderr)
             self.assertIn("none.yaml", refused.stderr)
 
+    def test_a_rollout_over_the_expert_with_its_turn_scaled_is_never_slower_than_that_base(self):
+        with tempfile.TemporaryDirectory() as folder:
+            result, rows = walk_one_disc(folder, "--base-gain", "0.5")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            row = rows[0]
+            self.assertEqual(row["base_gain"], 0.5)
+            self.assertIsNotNone(row["base"])
+            self.assertLessEqual(row["rollout"], row["base"] + 1e-9)
+            self.assertNotEqual(row["base"], row["rrt-lmpc"])
+            refused, _ = walk_one_disc(folder, "--base-gain", "0")
+            self.assertNotEqual(refused.returncode, 0)
+            self.assertIn("--base-gain 0.0: must lie in (0, 1]", refused.stderr)
+
     def test_saved_rows_give_the_ratios_and_the_free_walk_bound_worked_out_by_hand(self):
         def row(scenario, expert, lmpc, rollout):
             return {"suite": "train", "scenario": scenario, "seed": 1, "rrt-lmpc": expert, "lmpc": lmpc,
@@ -230,7 +243,7 @@ class RolloutHeadroom(unittest.TestCase):
             result = run_example("rollout_headroom.py", "--rows", rows, "--against-free", free)
             self.assertEqual(result.returncode, 0, result.stderr)
             expert_ratio = (10.5 / 10 + 20 / 19) / 2
-            self.assertIn(f"| train | 2 | 2 / 1 / 2 | 15.25 / 14.50 (2) | {expert_ratio:.3f} | 1.200 (1 pairs) | 2 |",
+            self.assertIn(f"| train | 2 | 2 / 1 / 2 | 15.25 / 14.50 (2) | {expert_ratio:.3f} | 1.200 (1 pairs) | 2 | - |",
                           result.stdout)
             self.assertIn(f"| train | rrt-lmpc | 2 | {(1.05 + 1.25) / 2:.3f} ({(1.05 + 1.25) / 2:.3f}) |", result.stdout)
             self.assertIn("| train | lmpc | 1 | 1.200 (1.200) |", result.stdout)
