@@ -19,7 +19,6 @@ guide").
 """
 import argparse
 import statistics
-import sys
 
 import numpy as np
 
@@ -93,7 +92,6 @@ def main():
                   f"{(wp - gp).mean():+.3f} | {100 * np.mean(wd < gd - 0.1):.1f} % | "
                   f"{100 * np.mean(np.abs(wp) > np.abs(gp) + 0.05):.1f} % | {slope:.2f} x {intercept:+.3f} | "
                   f"{ratio['as trained']} | {ratio['offset removed']} | {ratio['straight']} |", flush=True)
-    sys.stdout.flush()
 
 
 if __name__ == "__main__":

@@ -61,7 +61,8 @@ def candidates(expert_command, distances, turns, gain):
 def finish(env, expert, prefix, first, gain):
     """Replays `prefix` from the env's reset, walks `first`, then the base planner to the end.
 
-    Returns (time_s or None when not a success, discounted return, steps, outcome)."""
+    Returns (time_s or None when not a success, discounted return, steps, whether the episode
+    ended with `first`)."""
     episode_return, discount = 0.0, 1.0
     info, terminated, truncated = None, False, False
     for action in prefix + [first]:
@@ -71,13 +72,14 @@ def finish(env, expert, prefix, first, gain):
         discount *= GAMMA
         if terminated or truncated:
             break
+    ended = terminated or truncated
     while not (terminated or truncated):
         _, reward, terminated, truncated, info = env.step(based(expert.plan(env), gain))
         episode_return += discount * reward
         discount *= GAMMA
     episode = info["episode"]
     time_s = episode["time_s"] if episode["outcome"] == "success" else None
-    return time_s, episode_return, episode["steps"], episode["outcome"]
+    return time_s, episode_return, episode["steps"], ended
 
 
 def walk(planner_name, suite, index, seed, gain=1.0):
@@ -104,23 +106,18 @@ def rollout(suite, index, seed, distances, turns, gain):
             expert.plan(env)
             env.step(action)
         options = candidates(expert.plan(env), distances, turns, gain)
-        best, best_key = None, None
+        best, best_key, best_walk = None, None, None
         for order, action in enumerate(options):
             env.reset(seed=seed, options={"scenario": index})
-            time_s, episode_return, _, _ = finish(env, expert, prefix, action, gain)
+            walked = finish(env, expert, prefix, action, gain)
+            time_s, episode_return = walked[0], walked[1]
             key = (time_s is None, time_s if time_s is not None else 0.0, -episode_return, order)
             if best_key is None or key < best_key:
-                best, best_key = action, key
+                best, best_key, best_walk = action, key, walked
         prefix.append(best)
-        # Walk the chosen prefix for real to see whether the episode ended with it.
-        env.reset(seed=seed, options={"scenario": index})
-        info, terminated, truncated = None, False, False
-        for action in prefix:
-            expert.plan(env)
-            _, _, terminated, truncated, info = env.step(action)
-        if terminated or truncated:
-            episode = info["episode"]
-            return (episode["time_s"] if episode["outcome"] == "success" else None), episode["steps"]
+        time_s, _, steps, ended = best_walk
+        if ended:  # the chosen step ended the episode (the env is deterministic: no need to walk it again)
+            return time_s, steps
 
 
 def job(args):

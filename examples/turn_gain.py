@@ -20,7 +20,7 @@ import numpy as np
 
 import carrot
 
-D_GUIDE, PHI_GUIDE = carrot.SCALAR_NAMES.index("d_c_guide"), carrot.SCALAR_NAMES.index("phi_c_guide")
+PHI_GUIDE = carrot.SCALAR_NAMES.index("phi_c_guide")
 
 
 def walk_global(suite, index, seed, gain):
