@@ -120,6 +120,16 @@ TEST(PolicyFile, WeightsOfAnotherShapeOrAbsurdSizeAreRefused) {
   EXPECT_CONTAINS(LoadError(reshaped), "policy parameter 'head.fc1.weight' does not have the type and shape");
 }
 
+// Fuzz finding (2026-12-24): a policy file whose encoder.fc2.bias has the right shape but a stored
+// offset past the end of its data loaded, and the first Act threw c10::Error from the Linear layer
+// (LibTorch checks the storage's bounds only when it re-strides the bias) and ended the process.
+TEST(PolicyFile, AWeightThatReachesPastItsStoredDataIsRefused) {
+  const fs::path path = fs::path(CARROT_LEARN_TEST_DATA) / "policy-bias-past-its-storage.pt";
+  const std::string error = LoadError(path);
+  EXPECT_CONTAINS(error, path.string());
+  EXPECT_CONTAINS(error, "policy parameter 'encoder.fc2.bias' does not fit in its stored data");
+}
+
 constexpr const char* kConfig = R"({"algo":"sac-demo","seed":1})";
 constexpr int kScenarios = 5;
 

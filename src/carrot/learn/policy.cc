@@ -115,6 +115,13 @@ StatusOr<std::unique_ptr<Policy>> Policy::Load(const std::filesystem::path& path
       const std::string field = name + ": policy parameter '" + parameter.key() + "'";
       if (value.scalar_type() != torch::kFloat32 || value.sizes().vec() != shapes[parameter.key()])
         return Status::Error(field + " does not have the type and shape of the network description");
+      // A stored tensor names its storage, offset and strides: one that reaches past its storage
+      // would read out of bounds (LibTorch checks only where it re-strides, at the first Act).
+      int64_t last = value.storage_offset();
+      for (int64_t d = 0; d < value.dim(); ++d) last += (value.size(d) - 1) * value.stride(d);
+      if (value.storage_offset() < 0 || (value.numel() > 0 && (last + 1) * static_cast<int64_t>(sizeof(float)) >
+                                                                  static_cast<int64_t>(value.storage().nbytes())))
+        return Status::Error(field + " does not fit in its stored data");
       if (!torch::isfinite(value).all().item<bool>() || value.abs().max().item<float>() > kMaxWeight)
         return Status::Error(field + " holds a non-finite number or one beyond 1e4");
     }
