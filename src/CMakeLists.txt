@@ -76,7 +76,8 @@ add_library(carrot_learn STATIC
   carrot/learn/sac_fast.cc
   carrot/learn/ppo.cc
   carrot/learn/policy.cc
-  carrot/learn/policy_export.cc)
+  carrot/learn/policy_export.cc
+  carrot/learn/stored_tensors.cc)
 # carrot_planners: a guided policy's planner runs the RRT expert as its guide (learn/policy.cc).
 target_link_libraries(carrot_learn PUBLIC carrot_dataset carrot_planners ${TORCH_LIBRARIES}
                       PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

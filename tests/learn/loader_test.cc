@@ -2,6 +2,7 @@
 // naming the file and the field. These came out of writing the fuzz harnesses
 // (fuzz/fuzz_policy.cc, fuzz/fuzz_checkpoint.cc, docs/fuzzing.md).
 #include <gtest/gtest.h>
+#include <torch/script.h>
 #include <torch/torch.h>
 
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "carrot/learn/networks.h"
 #include "carrot/learn/policy.h"
+#include "carrot/learn/ppo.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/sac.h"
 #include "carrot/train/run_common.h"
@@ -128,6 +130,189 @@ TEST(PolicyFile, AWeightThatReachesPastItsStoredDataIsRefused) {
   const std::string error = LoadError(path);
   EXPECT_CONTAINS(error, path.string());
   EXPECT_CONTAINS(error, "policy parameter 'encoder.fc2.bias' does not fit in its stored data");
+}
+
+// Learner checkpoints (SacLearner::Load, PpoAgent::Load; stored_tensors.h): loading takes each
+// network, optimiser moment and generator state as stored, so a corrupt one is refused by name
+// before the flat buffers are built over it or an update runs on it.
+std::unique_ptr<learn::SacLearner> TinyLearner(const std::string& update, uint64_t seed) {
+  learn::SacConfig config;
+  config.network = Tiny();
+  config.update = update;
+  auto made = learn::MakeSacLearner(config, seed);
+  EXPECT_TRUE(made.ok()) << made.status().message();
+  return std::move(made.value());
+}
+
+// n transitions of random scalars on an empty grid: enough for one update of every network.
+learn::Batch RandomBatch(int64_t n) {
+  torch::manual_seed(5);
+  learn::Batch batch;
+  batch.grid = torch::zeros({n, 1, learn::kGridSide, learn::kGridSide});
+  batch.next_grid = batch.grid.clone();
+  batch.scalars = torch::rand({n, kScalarCount});
+  batch.next_scalars = torch::rand({n, kScalarCount});
+  batch.action = torch::rand({n, 2}) * 2 - 1;
+  batch.reward = torch::ones({n, 1});
+  batch.not_done = torch::ones({n, 1});
+  return batch;
+}
+
+// Saves `saved` (then applies `edit` to the archive, which may overwrite any key), loads the file
+// into a fresh learner of the same update, and returns what Load threw ("" when it loaded).
+std::string LearnerLoadError(const std::string& name, learn::SacLearner& saved, const std::string& update,
+                             const std::function<void(torch::serialize::OutputArchive&)>& edit = {}) {
+  torch::serialize::OutputArchive archive;
+  saved.Save(archive);
+  if (edit) edit(archive);
+  const fs::path path = TempFile(name);
+  archive.save_to(path.string());
+  torch::serialize::InputArchive in;
+  in.load_from(path.string());
+  try {
+    TinyLearner(update, 2)->Load(in);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Checkpoint, LearnersOfEitherUpdateReloadAfterUpdates) {
+  for (const std::string update : {"reference", "fast"}) {
+    auto learner = TinyLearner(update, 1);
+    learner->Update(RandomBatch(8));
+    learner->Update(RandomBatch(8));
+    EXPECT_EQ(LearnerLoadError("good-" + update + ".pt", *learner, update), "") << update;
+  }
+}
+
+TEST(Checkpoint, CorruptLearnerNetworksAreRefusedByName) {
+  for (const std::string update : {"reference", "fast"}) {
+    auto nan = TinyLearner(update, 1);
+    {
+      torch::NoGradGuard no_grad;
+      nan->q1()->named_parameters()["head.fc1.weight"].fill_(std::numeric_limits<float>::quiet_NaN());
+    }
+    EXPECT_CONTAINS(LearnerLoadError("nan.pt", *nan, update), "network 'q1' parameter 'head.fc1.weight' holds a non-finite number");
+
+    auto reshaped = TinyLearner(update, 1);
+    {
+      torch::NoGradGuard no_grad;
+      reshaped->actor()->named_parameters()["encoder.fc2.bias"].set_(torch::zeros({3}));
+    }
+    EXPECT_CONTAINS(LearnerLoadError("reshaped.pt", *reshaped, update),
+                    "network 'actor' parameter 'encoder.fc2.bias' does not have the type and shape its network needs "
+                    "(float32 [2])");
+
+    // The fuzz finding of the policy loader (2026-12-24), made by hand: an offset past the data.
+    auto outside = TinyLearner(update, 1);
+    {
+      torch::NoGradGuard no_grad;
+      torch::Tensor bias = outside->actor()->named_parameters()["encoder.fc2.bias"];
+      bias.set_(torch::zeros({2}));
+      bias.unsafeGetTensorImpl()->set_storage_offset(1000);
+    }
+    EXPECT_CONTAINS(LearnerLoadError("outside.pt", *outside, update),
+                    "network 'actor' parameter 'encoder.fc2.bias' does not fit in its stored data");
+  }
+}
+
+// Applies `edit` to every parameter state that the saved optimiser `optimizer` holds in the
+// learner file `path` (each state is a submodule of the archive, keyed by a tensor's address).
+void EditAdamStates(const fs::path& path, const std::string& optimizer,
+                    const std::function<void(torch::jit::Module&)>& edit) {
+  torch::jit::Module file = torch::jit::load(path.string());
+  for (torch::jit::Module state : file.attr(optimizer).toModule().attr("state").toModule().children()) edit(state);
+  file.save(path.string());
+}
+
+// A learner file with `edit` applied to its actor optimiser's states, loaded into a fresh one.
+std::string AdamLoadError(const std::string& name, learn::SacLearner& saved,
+                          const std::function<void(torch::jit::Module&)>& edit) {
+  torch::serialize::OutputArchive archive;
+  saved.Save(archive);
+  const fs::path path = TempFile(name);
+  archive.save_to(path.string());
+  EditAdamStates(path, "actor_optimizer", edit);
+  torch::serialize::InputArchive in;
+  in.load_from(path.string());
+  try {
+    TinyLearner("reference", 2)->Load(in);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Checkpoint, CorruptOptimiserMomentsAlphaAndGeneratorStateAreRefused) {
+  auto learner = TinyLearner("reference", 1);
+  learner->Update(RandomBatch(8));
+  const auto moment = [](const char* key, const std::function<torch::Tensor(const torch::Tensor&)>& make) {
+    return [=](torch::jit::Module& state) { state.setattr(key, make(state.attr(key).toTensor())); };
+  };
+  EXPECT_EQ(AdamLoadError("adam-same.pt", *learner, moment("exp_avg", [](const torch::Tensor& t) { return t; })), "");
+  EXPECT_CONTAINS(AdamLoadError("adam-inf.pt", *learner, moment("exp_avg", [](const torch::Tensor& t) {
+                                  return torch::full_like(t, std::numeric_limits<float>::infinity());
+                                })),
+                  "'actor_optimizer' state of parameter 0 (first moment) holds a non-finite number");
+  EXPECT_CONTAINS(AdamLoadError("adam-negative.pt", *learner,
+                                moment("exp_avg_sq", [](const torch::Tensor& t) { return torch::full_like(t, -1.0f); })),
+                  "'actor_optimizer' state of parameter 0 (second moment) holds a negative number");
+  EXPECT_CONTAINS(AdamLoadError("adam-shape.pt", *learner, moment("exp_avg", [](const torch::Tensor&) {
+                                  return torch::zeros({7});
+                                })),
+                  "'actor_optimizer' state of parameter 0 (first moment) does not have the type and shape");
+  EXPECT_CONTAINS(AdamLoadError("adam-step.pt", *learner,
+                                [](torch::jit::Module& state) { state.setattr("step", c10::IValue(int64_t{-3})); }),
+                  "'actor_optimizer' state of parameter 0 has a negative step count");
+
+  EXPECT_CONTAINS(LearnerLoadError("alpha.pt", *learner, "reference", [](torch::serialize::OutputArchive& a) {
+                    a.write("log_alpha", torch::full({1}, std::numeric_limits<float>::quiet_NaN()));
+                  }),
+                  "'log_alpha' holds a non-finite number");
+  EXPECT_CONTAINS(LearnerLoadError("generator.pt", *learner, "reference", [](torch::serialize::OutputArchive& a) {
+                    a.write("generator_state", torch::zeros({4, 4}));
+                  }),
+                  "'generator_state' is not a generator state");
+}
+
+TEST(Checkpoint, CorruptPpoNetworksAndGeneratorStatesAreRefusedByName) {
+  learn::PpoConfig config;
+  config.network = Tiny();
+  const auto error = [&](const std::string& name, const std::function<void(learn::PpoAgent&)>& edit_agent,
+                         const std::function<void(torch::serialize::OutputArchive&)>& edit_archive) -> std::string {
+    learn::PpoAgent saved(config, 1);
+    {
+      torch::NoGradGuard no_grad;
+      edit_agent(saved);
+    }
+    torch::serialize::OutputArchive archive;
+    saved.Save(archive);
+    edit_archive(archive);
+    const fs::path path = TempFile(name);
+    archive.save_to(path.string());
+    torch::serialize::InputArchive in;
+    in.load_from(path.string());
+    learn::PpoAgent agent(config, 2);
+    try {
+      agent.Load(in);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const auto unchanged_agent = [](learn::PpoAgent&) {};
+  const auto unchanged_archive = [](torch::serialize::OutputArchive&) {};
+  EXPECT_EQ(error("ppo-good.pt", unchanged_agent, unchanged_archive), "");
+  EXPECT_CONTAINS(error("ppo-nan.pt",
+                        [](learn::PpoAgent& a) {
+                          a.actor()->named_parameters()["head.fc1.weight"].fill_(std::numeric_limits<float>::quiet_NaN());
+                        },
+                        unchanged_archive),
+                  "network 'actor' parameter 'head.fc1.weight' holds a non-finite number");
+  EXPECT_CONTAINS(error("ppo-generator.pt", unchanged_agent,
+                        [](torch::serialize::OutputArchive& a) { a.write("generator_state", torch::zeros({3})); }),
+                  "'generator_state' is not a generator state");
 }
 
 constexpr const char* kConfig = R"({"algo":"sac-demo","seed":1})";

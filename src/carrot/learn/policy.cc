@@ -13,6 +13,7 @@
 #include "carrot/learn/policy_impl.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/squashed_gaussian.h"
+#include "carrot/learn/stored_tensors.h"
 #include "carrot/planners/rrt_expert.h"
 
 namespace carrot::learn {
@@ -104,8 +105,7 @@ StatusOr<std::unique_ptr<Policy>> Policy::Load(const std::filesystem::path& path
     impl->actor = Actor(config);
     // Loading takes each tensor as stored, so the shapes and types the description implies are
     // checked afterwards: a mismatch would only fail at the first Act.
-    std::map<std::string, std::vector<int64_t>> shapes;
-    for (const auto& parameter : impl->actor->named_parameters()) shapes[parameter.key()] = parameter.value().sizes().vec();
+    const TensorShapes shapes = ShapesOf(*impl->actor);
     torch::serialize::InputArchive actor;
     archive.read("actor", actor);
     impl->actor->load(actor);
@@ -113,15 +113,8 @@ StatusOr<std::unique_ptr<Policy>> Policy::Load(const std::filesystem::path& path
     for (const auto& parameter : impl->actor->named_parameters()) {
       const torch::Tensor& value = parameter.value();
       const std::string field = name + ": policy parameter '" + parameter.key() + "'";
-      if (value.scalar_type() != torch::kFloat32 || value.sizes().vec() != shapes[parameter.key()])
-        return Status::Error(field + " does not have the type and shape of the network description");
-      // A stored tensor names its storage, offset and strides: one that reaches past its storage
-      // would read out of bounds (LibTorch checks only where it re-strides, at the first Act).
-      int64_t last = value.storage_offset();
-      for (int64_t d = 0; d < value.dim(); ++d) last += (value.size(d) - 1) * value.stride(d);
-      if (value.storage_offset() < 0 || (value.numel() > 0 && (last + 1) * static_cast<int64_t>(sizeof(float)) >
-                                                                  static_cast<int64_t>(value.storage().nbytes())))
-        return Status::Error(field + " does not fit in its stored data");
+      if (const std::string problem = ShapeOrStorageProblem(value, shapes.at(parameter.key())); !problem.empty())
+        return Status::Error(field + " " + problem);
       if (!torch::isfinite(value).all().item<bool>() || value.abs().max().item<float>() > kMaxWeight)
         return Status::Error(field + " holds a non-finite number or one beyond 1e4");
     }

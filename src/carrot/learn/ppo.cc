@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "carrot/learn/squashed_gaussian.h"
+#include "carrot/learn/stored_tensors.h"
 #include "carrot/sim/navigation_env.h"
 
 namespace carrot::learn {
@@ -194,18 +195,23 @@ void PpoAgent::Save(torch::serialize::OutputArchive& archive) {
 }
 
 void PpoAgent::Load(torch::serialize::InputArchive& archive) {
+  // Loading takes each tensor as stored (stored_tensors.h): what was loaded is checked before any
+  // update runs on it.
   for (const auto& [name, module] : std::vector<std::pair<const char*, torch::nn::Module*>>{{"actor", actor_.get()},
                                                                                             {"value", value_.get()}}) {
+    const TensorShapes shapes = ShapesOf(*module);
     torch::serialize::InputArchive sub;
     archive.read(name, sub);
     module->load(sub);
+    CheckLoadedModule(*module, shapes, std::string("network '") + name + "'");
   }
   torch::serialize::InputArchive optimizer;
   archive.read("optimizer", optimizer);
   optimizer_->load(optimizer);
+  CheckLoadedAdam(*optimizer_, "'optimizer'");
   torch::Tensor state;
   archive.read("generator_state", state);
-  generator_.set_state(state);
+  generator_.set_state(CheckedGeneratorState(state, "'generator_state'"));
 }
 
 }  // namespace carrot::learn

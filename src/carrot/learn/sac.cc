@@ -6,6 +6,7 @@
 #include "carrot/core/atomic_file.h"
 #include "carrot/learn/policy.h"
 #include "carrot/learn/squashed_gaussian.h"
+#include "carrot/learn/stored_tensors.h"
 
 namespace carrot::learn {
 
@@ -193,7 +194,7 @@ std::vector<std::pair<const char*, torch::nn::Module*>> SacLearner::Modules() {
           {"q1_target", q1_target_.get()}, {"q2_target", q2_target_.get()}};
 }
 
-std::vector<std::pair<const char*, torch::optim::Optimizer*>> SacLearner::Optimizers() {
+std::vector<std::pair<const char*, torch::optim::Adam*>> SacLearner::Optimizers() {
   return {{"actor_optimizer", actor_optimizer_.get()}, {"critic_optimizer", critic_optimizer_.get()},
           {"alpha_optimizer", alpha_optimizer_.get()}};
 }
@@ -214,26 +215,32 @@ void SacLearner::Save(torch::serialize::OutputArchive& archive) {
 }
 
 void SacLearner::Load(torch::serialize::InputArchive& archive) {
+  // Loading takes each tensor as stored (stored_tensors.h): what was loaded is checked before the
+  // flat buffers are built over it and before any update runs on it.
   for (const auto& [name, module] : Modules()) {
+    const TensorShapes shapes = ShapesOf(*module);
     torch::serialize::InputArchive sub;
     archive.read(name, sub);
     module->load(sub);
+    CheckLoadedModule(*module, shapes, std::string("network '") + name + "'");
   }
   NetworksLoaded();
   for (const auto& [name, optimizer] : Optimizers()) {
     torch::serialize::InputArchive sub;
     archive.read(name, sub);
     optimizer->load(sub);
+    CheckLoadedAdam(*optimizer, std::string("'") + name + "'");
   }
   torch::Tensor log_alpha;
   archive.read("log_alpha", log_alpha);
+  CheckLoadedTensor(log_alpha, log_alpha_.sizes().vec(), "'log_alpha'");
   {
     torch::NoGradGuard no_grad;
     log_alpha_.copy_(log_alpha);
   }
   torch::Tensor state;
   archive.read("generator_state", state);
-  generator_.set_state(state);
+  generator_.set_state(CheckedGeneratorState(state, "'generator_state'"));
 }
 
 Status WritePolicyFile(const std::filesystem::path& path, SacLearner& agent, const std::string& metadata_json) {

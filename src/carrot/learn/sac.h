@@ -84,7 +84,7 @@ class SacLearner {
  private:
   // The parts a checkpoint holds, by archive key.
   std::vector<std::pair<const char*, torch::nn::Module*>> Modules();
-  std::vector<std::pair<const char*, torch::optim::Optimizer*>> Optimizers();
+  std::vector<std::pair<const char*, torch::optim::Adam*>> Optimizers();
 };
 
 // SacConfig::update "reference" or "fast"; refuses "reference" with a shared encoder.

@@ -8,6 +8,7 @@
 #include "carrot/core/atomic_file.h"
 #include "carrot/core/version.h"
 #include "carrot/learn/replay.h"
+#include "carrot/learn/stored_tensors.h"
 
 namespace carrot::train {
 
@@ -103,6 +104,7 @@ void WriteWindow(torch::serialize::OutputArchive& archive, const OutcomeWindow& 
 torch::Tensor Column(const torch::Tensor& tensor, torch::ScalarType dtype, int64_t numel, const std::string& key) {
   if (tensor.scalar_type() != dtype || tensor.numel() != numel)
     throw std::runtime_error("'" + key + "' has the wrong type or length");
+  if (!learn::FitsItsStorage(tensor)) throw std::runtime_error("'" + key + "' does not fit in its stored data");
   return tensor.contiguous();
 }
 

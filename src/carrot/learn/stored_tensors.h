@@ -1,0 +1,48 @@
+#pragma once
+// What LibTorch does not check when it loads tensors. torch::nn::Module::load, Optimizer::load
+// and InputArchive::read take each tensor as the file stores it: its type, shape, storage offset
+// and strides all come from the file, and a tensor that reaches past its storage fails, or reads
+// out of bounds, only where it is first used. The loaders of policy files and checkpoints check
+// what they loaded with these before anything runs on it.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace carrot::learn {
+
+// Whether every element that the tensor's offset and strides address lies inside its storage.
+bool FitsItsStorage(const torch::Tensor& tensor);
+
+// The shapes of a module's parameters and buffers by name (submodules included), taken before
+// loading.
+using TensorShapes = std::map<std::string, std::vector<int64_t>>;
+TensorShapes ShapesOf(const torch::nn::Module& module);
+
+// Empty when `value` is float32 of `shape` and inside its storage; else what is wrong, as the
+// end of a sentence ("does not fit in its stored data", "does not have the type and shape its
+// network needs (float32 [64, 130])").
+std::string ShapeOrStorageProblem(const torch::Tensor& value, const std::vector<int64_t>& shape);
+
+// After Module::load: every parameter and buffer has the shape it had before (`before`), is
+// float32, lies inside its storage and is finite. Throws std::runtime_error naming `what` and
+// the tensor ("network 'q1' parameter 'fc1.weight' holds a non-finite number").
+void CheckLoadedModule(const torch::nn::Module& module, const TensorShapes& before, const std::string& what);
+
+// After Optimizer::load of an Adam: each moment it holds is float32 of its parameter's shape,
+// inside its storage and finite, the second moment is >= 0 and the step count >= 0. Throws
+// std::runtime_error naming `what`.
+void CheckLoadedAdam(const torch::optim::Adam& optimizer, const std::string& what);
+
+// A loaded tensor that must be float32 of `shape`, inside its storage and finite; throws
+// std::runtime_error naming `what` otherwise.
+void CheckLoadedTensor(const torch::Tensor& value, const std::vector<int64_t>& shape, const std::string& what);
+
+// A loaded random generator state (Generator::get_state's byte tensor): one dimension of bytes
+// inside its storage, returned contiguous for Generator::set_state (which checks its length).
+// Throws std::runtime_error naming `what` otherwise.
+torch::Tensor CheckedGeneratorState(const torch::Tensor& state, const std::string& what);
+
+}  // namespace carrot::learn
