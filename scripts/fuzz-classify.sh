@@ -14,7 +14,7 @@ classify() {  # harness artifact [limit flags...] -> carrot | third-party | unre
     return
   fi
   first=$(grep -E '^ +#[0-9]+ ' <<<"$report" \
-    | grep -vE ' in (__sanitizer|__interceptor|__asan|__ubsan|fuzzer::|malloc|calloc|realloc|posix_memalign|operator new|std::|__gnu_cxx::)|libc\.so|/libc-|nptl/|stdlib/|signal/|sysdeps/' \
+    | grep -vE ' in (__sanitizer|__interceptor|__asan|__ubsan|fuzzer::|malloc|calloc|realloc|posix_memalign|operator new|operator delete|free|std::|__gnu_cxx::)|libc\.so|/libc-|nptl/|stdlib/|signal/|sysdeps/' \
     | sed -n 1p || true)
   if grep -q "terminate called" <<<"$report"; then
     echo carrot

@@ -17,6 +17,7 @@
 #include "carrot/learn/ppo.h"
 #include "carrot/learn/replay.h"
 #include "carrot/learn/sac.h"
+#include "carrot/learn/stored_tensors.h"
 #include "carrot/train/run_common.h"
 
 namespace carrot {
@@ -385,6 +386,26 @@ TEST(Checkpoint, CountersWindowsAndBuffersNoRunSavesAreRefused) {
                               a.write("buffer_reward", torch::ones({1}, torch::kFloat64));
                             }).message();
   EXPECT_CONTAINS(typed, "'buffer_reward' has the wrong type or length");
+}
+
+// Fuzz finding (2026-12-25): LibTorch's unpickler takes a storage's length from the pickle and its
+// bytes from the record the pickle names. The fuzzer's checkpoint gives 'buffer_next_scalars' a
+// storage of 336 bytes (3 x 14 doubles) over a record of 12, and reading the rows overflowed the
+// heap (AddressSanitizer).
+TEST(Checkpoint, AStorageLongerThanItsRecordIsRefused) {
+  const fs::path path = fs::path(CARROT_LEARN_TEST_DATA) / "checkpoint-storage-longer-than-its-record.pt";
+  train::RunCounters counters;
+  DeterministicRng rng(1);
+  learn::ReplayBuffer buffer(100);
+  const Status status = train::LoadRunCheckpoint(path, train::kCheckpoint, kConfig, &counters, &rng,
+                                                 [&](torch::serialize::InputArchive& archive) {
+                                                   return train::ReadReplayBuffer(archive, path.string(), 50, &buffer);
+                                                 });
+  ASSERT_FALSE(status.ok());
+  EXPECT_CONTAINS(status.message(), path.string());
+  EXPECT_CONTAINS(status.message(), "'buffer_next_scalars' does not fit in its stored data");
+  // A storage of the allocator's own, as long as it says, is backed.
+  EXPECT_TRUE(learn::StorageIsBacked(torch::zeros({3, 14}, torch::kFloat64).storage()));
 }
 
 TEST(Checkpoint, StridedColumnsAreReadAsTheirValues) {

@@ -60,6 +60,9 @@ harness torch 1 "(/lib/x86_64-linux-gnu/libtorch_cpu.so.1.13+0x3bd872b) (BuildId
 expect "LibTorch's SEGV, 255 frames" third-party "$work/torch" 100
 harness hdf5 1 "in malloc (/x/fuzz_demonstrations+0x3)" "in H5O__msg_decode (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x1)"
 expect "libhdf5's crash past malloc" third-party "$work/hdf5"
+harness torchfree 1 "in operator delete(void*, unsigned long) (/x/fuzz_checkpoint+0x5)" \
+  "(/lib/x86_64-linux-gnu/libtorch_cpu.so.1.13+0x3fc9e4f) (BuildId: feae)"
+expect "LibTorch's bad free, past operator delete" third-party "$work/torchfree"
 harness carrot 1 "in std::vector<float>::at(unsigned long) (/x/fuzz_checkpoint+0x4)" \
   "in carrot::learn::LoadCheckpoint(std::string const&) /src/carrot/learn/checkpoint.cc:40:3"
 expect "carrot's frame before LibTorch's" carrot "$work/carrot"

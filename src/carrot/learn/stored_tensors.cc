@@ -1,12 +1,25 @@
 #include "carrot/learn/stored_tensors.h"
 
+#include <c10/core/CPUAllocator.h>
+#include <malloc.h>
+
 #include <stdexcept>
 
 namespace carrot::learn {
 
+bool StorageIsBacked(const c10::Storage& storage) {
+  if (storage.nbytes() == 0) return true;
+  const c10::DataPtr& data = storage.data_ptr();
+  if (data.get() == nullptr) return false;
+  // Only a block of LibTorch's CPU allocator (posix_memalign) has a usable size to ask for.
+  if (data.get_deleter() != c10::GetCPUAllocator()->raw_deleter() || data.get_context() != data.get()) return true;
+  return malloc_usable_size(data.get()) >= storage.nbytes();
+}
+
 bool FitsItsStorage(const torch::Tensor& tensor) {
   if (!tensor.defined() || !tensor.has_storage()) return false;
   if (tensor.numel() == 0) return true;
+  if (!StorageIsBacked(tensor.storage())) return false;
   // The lowest and highest element offsets the strides reach, in elements, without overflow.
   int64_t low = tensor.storage_offset(), high = tensor.storage_offset();
   if (low < 0) return false;

@@ -13,7 +13,16 @@
 
 namespace carrot::learn {
 
-// Whether every element that the tensor's offset and strides address lies inside its storage.
+// Whether the memory behind a storage is as long as the storage says. LibTorch's unpickler takes
+// a storage's length from the pickle and its bytes from the record the pickle names, without
+// comparing the two, so a corrupt file can give a storage of 336 bytes a record of 12 (a fuzz
+// finding, 2026-12-25). Every record LibTorch reads is a block of its CPU allocator, whose
+// usable size bounds what may be read; memory from elsewhere cannot be asked and counts as
+// backed.
+bool StorageIsBacked(const c10::Storage& storage);
+
+// Whether every element that the tensor's offset and strides address lies inside its storage,
+// and the storage inside its memory (StorageIsBacked).
 bool FitsItsStorage(const torch::Tensor& tensor);
 
 // The shapes of a module's parameters and buffers by name (submodules included), taken before
