@@ -132,7 +132,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The weights of the actor and the first critic, read through whole (isfinite touches every
   // element); the other networks and the optimisers' moments load through the same code.
   if (!learner) return 0;
-  const auto fresh = TinyLearner();
+  static const auto fresh = TinyLearner();  // the shapes as built, the same for every input
   const auto check = [](const torch::nn::Module& loaded_module, const torch::nn::Module& built) {
     const auto built_parameters = built.named_parameters();
     for (const auto& parameter : loaded_module.named_parameters()) {

@@ -4,7 +4,6 @@
 #include <torch/torch.h>
 
 #include <cmath>
-#include <map>
 #include <vector>
 
 #include <nlohmann/json.hpp>

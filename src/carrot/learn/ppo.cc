@@ -197,21 +197,10 @@ void PpoAgent::Save(torch::serialize::OutputArchive& archive) {
 void PpoAgent::Load(torch::serialize::InputArchive& archive) {
   // Loading takes each tensor as stored (stored_tensors.h): what was loaded is checked before any
   // update runs on it.
-  for (const auto& [name, module] : std::vector<std::pair<const char*, torch::nn::Module*>>{{"actor", actor_.get()},
-                                                                                            {"value", value_.get()}}) {
-    const TensorShapes shapes = ShapesOf(*module);
-    torch::serialize::InputArchive sub;
-    archive.read(name, sub);
-    module->load(sub);
-    CheckLoadedModule(*module, shapes, std::string("network '") + name + "'");
-  }
-  torch::serialize::InputArchive optimizer;
-  archive.read("optimizer", optimizer);
-  optimizer_->load(optimizer);
-  CheckLoadedAdam(*optimizer_, "'optimizer'");
-  torch::Tensor state;
-  archive.read("generator_state", state);
-  generator_.set_state(CheckedGeneratorState(state, "'generator_state'"));
+  LoadCheckedModule(archive, "actor", *actor_);
+  LoadCheckedModule(archive, "value", *value_);
+  LoadCheckedAdam(archive, "optimizer", *optimizer_);
+  LoadCheckedGeneratorState(archive, "generator_state", generator_);
 }
 
 }  // namespace carrot::learn

@@ -217,20 +217,9 @@ void SacLearner::Save(torch::serialize::OutputArchive& archive) {
 void SacLearner::Load(torch::serialize::InputArchive& archive) {
   // Loading takes each tensor as stored (stored_tensors.h): what was loaded is checked before the
   // flat buffers are built over it and before any update runs on it.
-  for (const auto& [name, module] : Modules()) {
-    const TensorShapes shapes = ShapesOf(*module);
-    torch::serialize::InputArchive sub;
-    archive.read(name, sub);
-    module->load(sub);
-    CheckLoadedModule(*module, shapes, std::string("network '") + name + "'");
-  }
+  for (const auto& [name, module] : Modules()) LoadCheckedModule(archive, name, *module);
   NetworksLoaded();
-  for (const auto& [name, optimizer] : Optimizers()) {
-    torch::serialize::InputArchive sub;
-    archive.read(name, sub);
-    optimizer->load(sub);
-    CheckLoadedAdam(*optimizer, std::string("'") + name + "'");
-  }
+  for (const auto& [name, optimizer] : Optimizers()) LoadCheckedAdam(archive, name, *optimizer);
   torch::Tensor log_alpha;
   archive.read("log_alpha", log_alpha);
   CheckLoadedTensor(log_alpha, log_alpha_.sizes().vec(), "'log_alpha'");
@@ -238,9 +227,7 @@ void SacLearner::Load(torch::serialize::InputArchive& archive) {
     torch::NoGradGuard no_grad;
     log_alpha_.copy_(log_alpha);
   }
-  torch::Tensor state;
-  archive.read("generator_state", state);
-  generator_.set_state(CheckedGeneratorState(state, "'generator_state'"));
+  LoadCheckedGeneratorState(archive, "generator_state", generator_);
 }
 
 Status WritePolicyFile(const std::filesystem::path& path, SacLearner& agent, const std::string& metadata_json) {

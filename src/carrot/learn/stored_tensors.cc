@@ -22,7 +22,6 @@ bool FitsItsStorage(const torch::Tensor& tensor) {
   if (!StorageIsBacked(tensor.storage())) return false;
   // The lowest and highest element offsets the strides reach, in elements, without overflow.
   int64_t low = tensor.storage_offset(), high = tensor.storage_offset();
-  if (low < 0) return false;
   for (int64_t d = 0; d < tensor.dim(); ++d) {
     int64_t reach = 0;
     if (__builtin_mul_overflow(tensor.size(d) - 1, tensor.stride(d), &reach)) return false;
@@ -56,7 +55,9 @@ void CheckLoadedTensor(const torch::Tensor& value, const std::vector<int64_t>& s
   if (!problem.empty()) throw std::runtime_error(what + " " + problem);
 }
 
-void CheckLoadedModule(const torch::nn::Module& module, const TensorShapes& before, const std::string& what) {
+namespace {
+
+void CheckModule(const torch::nn::Module& module, const TensorShapes& before, const std::string& what) {
   const auto check = [&](const torch::OrderedDict<std::string, torch::Tensor>& tensors, const char* kind) {
     for (const auto& tensor : tensors) {
       const auto shape = before.find(tensor.key());
@@ -68,7 +69,7 @@ void CheckLoadedModule(const torch::nn::Module& module, const TensorShapes& befo
   check(module.named_buffers(), "buffer");
 }
 
-void CheckLoadedAdam(const torch::optim::Adam& optimizer, const std::string& what) {
+void CheckAdam(const torch::optim::Adam& optimizer, const std::string& what) {
   int index = 0;
   for (const auto& group : optimizer.param_groups()) {
     for (const auto& parameter : group.params()) {
@@ -89,10 +90,34 @@ void CheckLoadedAdam(const torch::optim::Adam& optimizer, const std::string& wha
   }
 }
 
-torch::Tensor CheckedGeneratorState(const torch::Tensor& state, const std::string& what) {
+torch::Tensor GeneratorState(const torch::Tensor& state, const std::string& what) {
   if (!state.defined() || state.scalar_type() != torch::kUInt8 || state.dim() != 1 || !FitsItsStorage(state))
     throw std::runtime_error(what + " is not a generator state");
   return state.contiguous();
+}
+
+}  // namespace
+
+void LoadCheckedModule(torch::serialize::InputArchive& archive, const std::string& name, torch::nn::Module& module) {
+  const TensorShapes shapes = ShapesOf(module);
+  torch::serialize::InputArchive sub;
+  archive.read(name, sub);
+  module.load(sub);
+  CheckModule(module, shapes, "network '" + name + "'");
+}
+
+void LoadCheckedAdam(torch::serialize::InputArchive& archive, const std::string& name, torch::optim::Adam& optimizer) {
+  torch::serialize::InputArchive sub;
+  archive.read(name, sub);
+  optimizer.load(sub);
+  CheckAdam(optimizer, "'" + name + "'");
+}
+
+void LoadCheckedGeneratorState(torch::serialize::InputArchive& archive, const std::string& name,
+                               at::Generator& generator) {
+  torch::Tensor state;
+  archive.read(name, state);
+  generator.set_state(GeneratorState(state, "'" + name + "'"));
 }
 
 }  // namespace carrot::learn

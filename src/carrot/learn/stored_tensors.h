@@ -35,23 +35,22 @@ TensorShapes ShapesOf(const torch::nn::Module& module);
 // network needs (float32 [64, 130])").
 std::string ShapeOrStorageProblem(const torch::Tensor& value, const std::vector<int64_t>& shape);
 
-// After Module::load: every parameter and buffer has the shape it had before (`before`), is
-// float32, lies inside its storage and is finite. Throws std::runtime_error naming `what` and
-// the tensor ("network 'q1' parameter 'fc1.weight' holds a non-finite number").
-void CheckLoadedModule(const torch::nn::Module& module, const TensorShapes& before, const std::string& what);
-
-// After Optimizer::load of an Adam: each moment it holds is float32 of its parameter's shape,
-// inside its storage and finite, the second moment is >= 0 and the step count >= 0. Throws
-// std::runtime_error naming `what`.
-void CheckLoadedAdam(const torch::optim::Adam& optimizer, const std::string& what);
-
 // A loaded tensor that must be float32 of `shape`, inside its storage and finite; throws
 // std::runtime_error naming `what` otherwise.
 void CheckLoadedTensor(const torch::Tensor& value, const std::vector<int64_t>& shape, const std::string& what);
 
-// A loaded random generator state (Generator::get_state's byte tensor): one dimension of bytes
-// inside its storage, returned contiguous for Generator::set_state (which checks its length).
-// Throws std::runtime_error naming `what` otherwise.
-torch::Tensor CheckedGeneratorState(const torch::Tensor& state, const std::string& what);
+// The loaders of a learner checkpoint's parts. Each reads `name` from `archive` into its target
+// and checks what it loaded, throwing std::runtime_error that names the part and the tensor:
+// - a module (Module::load): every parameter and buffer has the shape it had before loading, is
+//   float32, lies inside its storage and is finite ("network 'q1' parameter 'fc1.weight' holds a
+//   non-finite number");
+// - an Adam (Optimizer::load): each moment it holds is float32 of its parameter's shape, inside
+//   its storage and finite, the second moment >= 0 and the step count >= 0;
+// - a generator state (Generator::get_state's byte tensor): one dimension of bytes inside its
+//   storage (Generator::set_state checks its length).
+void LoadCheckedModule(torch::serialize::InputArchive& archive, const std::string& name, torch::nn::Module& module);
+void LoadCheckedAdam(torch::serialize::InputArchive& archive, const std::string& name, torch::optim::Adam& optimizer);
+void LoadCheckedGeneratorState(torch::serialize::InputArchive& archive, const std::string& name,
+                               at::Generator& generator);
 
 }  // namespace carrot::learn
